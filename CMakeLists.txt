@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.25)
+project(landloc VERSION 0.1.0 LANGUAGES CXX)
+
+option(LANDLOC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LANDLOC_BUILD_BENCH "Build the benchmarks" ON)
+
+# Host code (sim/, eval/, apps/, tests) is C++20; core/ sets C++17 on its own target.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+if(LANDLOC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(sim)
+
+if(LANDLOC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LANDLOC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

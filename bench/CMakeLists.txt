@@ -1,0 +1,2 @@
+add_executable(landloc_bench_uwb uwb_bench.cpp)
+target_link_libraries(landloc_bench_uwb PRIVATE landloc_sim)

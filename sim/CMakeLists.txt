@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: MIT
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(landloc_sim STATIC
+  random.cpp
+  event_queue.cpp
+  uwb/dw1000_timing.cpp
+  uwb/device_clock.cpp
+  uwb/channel_model.cpp
+  uwb/energy_meter.cpp
+  uwb/medium.cpp
+  uwb/sim_radio.cpp
+  uwb/foreign_transmitter.cpp
+  uwb/uwb_device.cpp
+)
+target_include_directories(landloc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(landloc_sim PUBLIC landloc_core Eigen3::Eigen)

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: MIT
+#include "sim/uwb/uwb_device.hpp"
+
+namespace landloc::sim {
+namespace {
+SimRadioConfig keyed(const UwbDeviceConfig& c) {
+  SimRadioConfig r = c.radio;
+  if (r.air_key == 0) r.air_key = c.id;
+  return r;
+}
+}  // namespace
+
+UwbDevice::UwbDevice(EventQueue& queue, Medium& medium, const UwbDeviceConfig& config, uint64_t run_seed)
+    : queue_(queue),
+      radio_(queue, medium, keyed(config), run_seed),
+      node_(config.id),
+      initiator_(node_, config.twr, this),
+      responder_(node_, config.twr, this),
+      messenger_(node_, this) {
+  radio_.set_position(config.position);
+  radio_.set_event_sink([this](const uwb::RadioEvent& e) { handle(e); });
+}
+
+void UwbDevice::handle(const uwb::RadioEvent& event) { arm(node_.on_event(radio_, event)); }
+
+void UwbDevice::arm(uwb::TimeoutUs timeout_us) {
+  queue_.cancel(timer_);
+  timer_ = kNoEvent;
+  if (timeout_us == uwb::kNoTimeout) return;
+  timer_ = queue_.schedule_in(from_microseconds(timeout_us), [this] {
+    timer_ = kNoEvent;
+    uwb::RadioEvent e;
+    e.type = uwb::RadioEventType::SoftwareTimeout;
+    arm(node_.on_event(radio_, e));
+  });
+}
+
+void UwbDevice::start_listening() { arm(node_.resume(radio_)); }
+
+uwb::StartResult UwbDevice::range_with(uint8_t peer, uwb::TwrMethod method, const float* position_m) {
+  const uwb::StartResult r = initiator_.start(radio_, peer, method, position_m);
+  if (r.status == uwb::RangeStatus::Ok) arm(r.timeout_us);
+  return r;
+}
+
+uwb::MessageStatus UwbDevice::send_msg(uint8_t dst, const uint8_t* payload, uint8_t length) {
+  return messenger_.send_msg(radio_, dst, payload, length);
+}
+
+uwb::MessageStatus UwbDevice::send_msg_wait_rsp(uint8_t dst, const uint8_t* payload, uint8_t length,
+                                                uint16_t timeout_uus) {
+  return messenger_.send_msg_wait_rsp(radio_, dst, payload, length, timeout_uus);
+}
+
+uwb::MessageStatus UwbDevice::wait_msg(uint16_t timeout_uus) { return messenger_.wait_msg(radio_, timeout_uus); }
+
+void UwbDevice::clear_records() {
+  results_.clear();
+  messages_.clear();
+  wait_outcomes_.clear();
+}
+
+void UwbDevice::on_range(const uwb::RangeResult& result) {
+  results_.push_back(result);
+  if (on_result) on_result(result);
+}
+
+void UwbDevice::on_message(const uwb::Frame& frame, const uwb::RadioEvent& event) {
+  messages_.push_back({frame, event.timestamp_ticks, queue_.now()});
+  if (on_received) on_received(messages_.back());
+}
+
+void UwbDevice::on_wait_done(uwb::MessageStatus status) { wait_outcomes_.push_back(status); }
+
+}  // namespace landloc::sim

@@ -1,0 +1,27 @@
+# SPDX-License-Identifier: MIT
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(LANDLOC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "shared/data with the real DW1000 recordings")
+
+add_executable(landloc_tests
+  core/uwb/device_time_test.cpp
+  core/uwb/frame_test.cpp
+  core/uwb/ds_twr_test.cpp
+  core/uwb/miluv_ds_twr_test.cpp
+  core/uwb/twr_payloads_test.cpp
+  core/uwb/node_test.cpp
+  sim/event_queue_test.cpp
+  sim/random_test.cpp
+  sim/dw1000_timing_test.cpp
+  sim/device_clock_test.cpp
+  sim/channel_model_test.cpp
+  sim/energy_meter_test.cpp
+  sim/sim_radio_test.cpp
+  sim/twr_exchange_test.cpp
+  sim/messaging_test.cpp
+  sim/foreign_traffic_test.cpp
+)
+target_link_libraries(landloc_tests PRIVATE landloc_sim GTest::gtest GTest::gtest_main)
+target_compile_definitions(landloc_tests PRIVATE LANDLOC_SHARED_DATA="${LANDLOC_SHARED_DATA}")
+gtest_discover_tests(landloc_tests DISCOVERY_TIMEOUT 60)
