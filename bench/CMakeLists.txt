@@ -1,2 +1,8 @@
+# SPDX-License-Identifier: MIT
+find_package(nlohmann_json 3 REQUIRED)
+add_library(landloc_bench_results STATIC results_file.cpp)
+target_include_directories(landloc_bench_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(landloc_bench_results PUBLIC nlohmann_json::nlohmann_json)
+
 add_executable(landloc_bench_uwb uwb_bench.cpp)
-target_link_libraries(landloc_bench_uwb PRIVATE landloc_sim)
+target_link_libraries(landloc_bench_uwb PRIVATE landloc_sim landloc_bench_results)

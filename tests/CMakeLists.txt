@@ -25,3 +25,8 @@ add_executable(landloc_tests
 target_link_libraries(landloc_tests PRIVATE landloc_sim GTest::gtest GTest::gtest_main)
 target_compile_definitions(landloc_tests PRIVATE LANDLOC_SHARED_DATA="${LANDLOC_SHARED_DATA}")
 gtest_discover_tests(landloc_tests DISCOVERY_TIMEOUT 60)
+
+# core/ must keep building for the drone's MCU (firmware rules checked on the emitted symbols).
+add_test(NAME core_cross_compiles_for_cortex_m4
+         COMMAND ${PROJECT_SOURCE_DIR}/ports/cortex-m4/check_build.sh ${CMAKE_BINARY_DIR}/cortex-m4)
+set_tests_properties(core_cross_compiles_for_cortex_m4 PROPERTIES LABELS mcu SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: MIT
+# Fails when core/ pulls in the heap or exceptions; prints flash/RAM per object file.
+execute_process(COMMAND ${NM} -u ${LIB} OUTPUT_VARIABLE undefined RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${LIB}")
+endif()
+set(forbidden malloc free calloc realloc _Znwj _Znaj _ZdlPv _ZdaPv _ZdlPvj __cxa_throw __cxa_allocate_exception
+    __cxa_begin_catch __gxx_personality_v0 _Unwind_Resume __cxa_guard_acquire __cxa_atexit __dynamic_cast)
+set(found "")
+foreach(sym IN LISTS forbidden)
+  string(REGEX MATCH "[ \t]U ${sym}\n" hit "${undefined}")
+  if(hit)
+    list(APPEND found ${sym})
+  endif()
+endforeach()
+if(found)
+  message(FATAL_ERROR "core/ must not use the heap, exceptions, RTTI or guarded statics on the MCU; it references: ${found}")
+endif()
+execute_process(COMMAND ${SIZE} -t ${LIB} OUTPUT_VARIABLE sizes)
+message(STATUS "core/ for Cortex-M4 (text = flash, data+bss = RAM):\n${sizes}")
