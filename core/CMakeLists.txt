@@ -4,6 +4,7 @@ add_library(landloc_core STATIC
   uwb/frame.cpp
   uwb/node.cpp
   uwb/messaging.cpp
+  uwb/send_frame.cpp
   uwb/ranging/twr_types.cpp
   uwb/ranging/twr_payloads.cpp
   uwb/ranging/twr_initiator.cpp

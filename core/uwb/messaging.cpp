@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/uwb/messaging.hpp"
 
+#include "core/uwb/send_frame.hpp"
+
 namespace landloc::uwb {
 
 const char* to_string(MessageStatus status) {
@@ -29,17 +31,8 @@ MessageStatus Messenger::transmit(Radio& radio, uint8_t dst, const uint8_t* payl
   frame.type = FrameType::UserMessage;
   frame.payload_length = length;
   for (uint8_t i = 0; i < length; ++i) frame.payload[i] = payload[i];
-  uint8_t bytes[kMaxFrameLength];
-  TxRequest tx;
-  tx.data = bytes;
-  tx.length = static_cast<uint16_t>(encode_frame(frame, bytes, sizeof bytes));
-  tx.delayed = delayed;
-  tx.tx_time_ticks = tx_time_ticks;
-  tx.wait_for_response = wait;
-  tx.rx_delay_uus = rx_delay_uus;
-  tx.rx_timeout_uus = timeout_uus;
   radio.idle();
-  const RadioStatus status = radio.transmit(tx);
+  const RadioStatus status = send_frame(radio, frame, tx_options(delayed, tx_time_ticks, wait, rx_delay_uus, timeout_uus));
   if (status == RadioStatus::Late) {
     node_.resume(radio);
     return MessageStatus::TxLate;

@@ -2,6 +2,7 @@
 #include "core/uwb/ranging/twr_initiator.hpp"
 
 #include "core/uwb/device_time.hpp"
+#include "core/uwb/send_frame.hpp"
 #include "core/uwb/ranging/ds_twr.hpp"
 #include "core/uwb/ranging/ss_twr.hpp"
 #include "core/uwb/ranging/twr_payloads.hpp"
@@ -30,17 +31,9 @@ StartResult TwrInitiator::start(Radio& radio, uint8_t peer, TwrMethod method, co
   frame.src = node_.id();
   frame.dst = peer;
   encode_poll(poll, &frame);
-  uint8_t bytes[kMaxFrameLength];
-  const size_t n = encode_frame(frame, bytes, sizeof bytes);
-
   radio.idle();  // leave listening mode before transmitting
-  TxRequest tx;
-  tx.data = bytes;
-  tx.length = static_cast<uint16_t>(n);
-  tx.wait_for_response = true;
-  tx.rx_delay_uus = config_.rx_delay_uus;
-  tx.rx_timeout_uus = config_.rx_timeout_uus;
-  if (radio.transmit(tx) != RadioStatus::Ok) {
+  if (send_frame(radio, frame, tx_options(false, 0, true, config_.rx_delay_uus, config_.rx_timeout_uus)) !=
+      RadioStatus::Ok) {
     node_.release(this);
     node_.resume(radio);
     return {RangeStatus::Busy, kNoTimeout};
@@ -100,16 +93,8 @@ TimeoutUs TwrInitiator::on_response(Radio& radio, const Frame& frame, const Radi
   out.dst = peer_;
   const bool report_back = method_ == TwrMethod::DoubleSided4;
   encode_final(final_msg, report_back, &out);
-  uint8_t bytes[kMaxFrameLength];
-  TxRequest tx;
-  tx.data = bytes;
-  tx.length = static_cast<uint16_t>(encode_frame(out, bytes, sizeof bytes));
-  tx.delayed = true;
-  tx.tx_time_ticks = programmed;
-  tx.wait_for_response = report_back;
-  tx.rx_delay_uus = config_.rx_delay_uus;
-  tx.rx_timeout_uus = config_.rx_timeout_uus;
-  if (radio.transmit(tx) != RadioStatus::Ok) return finish(radio, RangeStatus::TxLate, false, 0, 0);
+  const TxRequest tx = tx_options(true, programmed, report_back, config_.rx_delay_uus, config_.rx_timeout_uus);
+  if (send_frame(radio, out, tx) != RadioStatus::Ok) return finish(radio, RangeStatus::TxLate, false, 0, 0);
   state_ = State::AwaitFinalTx;
   return clock_.remaining_us(radio);
 }

@@ -2,24 +2,15 @@
 #include "core/uwb/ranging/twr_responder.hpp"
 
 #include "core/uwb/device_time.hpp"
+#include "core/uwb/send_frame.hpp"
 #include "core/uwb/ranging/ds_twr.hpp"
 #include "core/uwb/ranging/twr_payloads.hpp"
 
 namespace landloc::uwb {
 namespace {
 
-// Send `frame` as a delayed TX at `programmed`; optionally wait for the next frame.
 RadioStatus send_delayed(Radio& radio, const Frame& frame, uint64_t programmed, bool wait, const TwrConfig& config) {
-  uint8_t bytes[kMaxFrameLength];
-  TxRequest tx;
-  tx.data = bytes;
-  tx.length = static_cast<uint16_t>(encode_frame(frame, bytes, sizeof bytes));
-  tx.delayed = true;
-  tx.tx_time_ticks = programmed;
-  tx.wait_for_response = wait;
-  tx.rx_delay_uus = config.rx_delay_uus;
-  tx.rx_timeout_uus = config.rx_timeout_uus;
-  return radio.transmit(tx);
+  return send_frame(radio, frame, tx_options(true, programmed, wait, config.rx_delay_uus, config.rx_timeout_uus));
 }
 
 }  // namespace
