@@ -10,6 +10,10 @@ add_library(landloc_core STATIC
   uwb/ranging/twr_initiator.cpp
   uwb/ranging/twr_responder.cpp
 )
+file(GLOB_RECURSE LANDLOC_CORE_ESTIMATION CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/estimation/*.cpp)
+target_sources(landloc_core PRIVATE ${LANDLOC_CORE_ESTIMATION})
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(landloc_core PUBLIC Eigen3::Eigen)
 target_include_directories(landloc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set_target_properties(landloc_core PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(landloc_core PRIVATE -fno-exceptions -fno-rtti -Wdouble-promotion)

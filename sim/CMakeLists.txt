@@ -12,5 +12,9 @@ add_library(landloc_sim STATIC
   uwb/foreign_transmitter.cpp
   uwb/uwb_device.cpp
 )
+file(GLOB LANDLOC_SIM_AREAS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*.cpp)
+target_sources(landloc_sim PRIVATE ${LANDLOC_SIM_AREAS})
 target_include_directories(landloc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(landloc_sim PUBLIC landloc_core Eigen3::Eigen)

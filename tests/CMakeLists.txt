@@ -21,7 +21,15 @@ add_executable(landloc_tests
   sim/twr_exchange_test.cpp
   sim/messaging_test.cpp
   sim/foreign_traffic_test.cpp
+  sim/readme_example_test.cpp
 )
+# Later areas add test files by folder (one concept per folder).
+file(GLOB LANDLOC_AREA_TESTS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/estimation/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sim/vehicle/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sim/sensors/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*_test.cpp)
+target_sources(landloc_tests PRIVATE ${LANDLOC_AREA_TESTS})
 target_link_libraries(landloc_tests PRIVATE landloc_sim GTest::gtest GTest::gtest_main)
 target_compile_definitions(landloc_tests PRIVATE LANDLOC_SHARED_DATA="${LANDLOC_SHARED_DATA}")
 gtest_discover_tests(landloc_tests DISCOVERY_TIMEOUT 60)
@@ -30,3 +38,5 @@ gtest_discover_tests(landloc_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME core_cross_compiles_for_cortex_m4
          COMMAND ${PROJECT_SOURCE_DIR}/ports/cortex-m4/check_build.sh ${CMAKE_BINARY_DIR}/cortex-m4)
 set_tests_properties(core_cross_compiles_for_cortex_m4 PROPERTIES LABELS mcu SKIP_RETURN_CODE 77 TIMEOUT 600)
+# Emulated MCU runs (qemu netduinoplus2), owned by ports/cortex-m4.
+include(${PROJECT_SOURCE_DIR}/ports/cortex-m4/mcu_tests.cmake OPTIONAL)
