@@ -40,3 +40,5 @@ add_test(NAME core_cross_compiles_for_cortex_m4
 set_tests_properties(core_cross_compiles_for_cortex_m4 PROPERTIES LABELS mcu SKIP_RETURN_CODE 77 TIMEOUT 600)
 # Emulated MCU runs (qemu netduinoplus2), owned by ports/cortex-m4.
 include(${PROJECT_SOURCE_DIR}/ports/cortex-m4/mcu_tests.cmake OPTIONAL)
+# The Crazyflie out-of-tree app, cross-compiled against the declared firmware API, owned by ports/crazyflie.
+include(${PROJECT_SOURCE_DIR}/ports/crazyflie/port_tests.cmake OPTIONAL)
