@@ -20,7 +20,8 @@ struct ImuSample {
 // pixel counts accumulated over dt, already mapped to the body axes, so that for a level drone
 // at height z moving with body velocity v and rates ω:
 //   dpixel_x ≈ dt·Npix/θpix·(v_x/z − ω_y),  dpixel_y ≈ dt·Npix/θpix·(v_y/z + ω_x)
-// with Npix = 35, θpix = 0.71674 rad (REFERENCE.md §4).
+// with Npix = 35, θpix = 0.71674 rad (REFERENCE.md §4). (The deck's raw PMW3901 counts are ten
+// times that: the Crazyflie scales them by FLOW_RESOLUTION = 0.1; a log reader applies it.)
 struct FlowMeasurement {
   float dpixel_x = 0.0f;
   float dpixel_y = 0.0f;

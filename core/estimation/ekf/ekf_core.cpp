@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: MIT
+#include "core/estimation/ekf/ekf_core.hpp"
+
+#include <cmath>
+
+#include "core/estimation/ekf/measurements.hpp"
+
+namespace landloc::est {
+namespace {
+
+Eigen::Matrix3f skew(const Eigen::Vector3f& v) {
+  Eigen::Matrix3f m;
+  m << 0.0f, -v.z(), v.y(), v.z(), 0.0f, -v.x(), -v.y(), v.x(), 0.0f;
+  return m;
+}
+
+// Rotation by the small angle vector `theta` as a quaternion (exact exponential map).
+Eigen::Quaternionf small_rotation(const Eigen::Vector3f& theta) {
+  const float angle = theta.norm();
+  if (angle < 1e-9f) return Eigen::Quaternionf(1.0f, 0.5f * theta.x(), 0.5f * theta.y(), 0.5f * theta.z()).normalized();
+  const Eigen::Vector3f axis = theta / angle;
+  return Eigen::Quaternionf(Eigen::AngleAxisf(angle, axis));
+}
+
+constexpr float kMaxPositionM = 100.0f;  // state bounds, as the Crazyflie's
+constexpr float kMaxVelocityMps = 10.0f;
+
+}  // namespace
+
+void Ekf::reset(const Eigen::Vector3f& position, float yaw_rad, const Eigen::Vector3f& position_std_m) {
+  x_ = NavState{};
+  x_.position = position;
+  x_.attitude = Eigen::Quaternionf(Eigen::AngleAxisf(yaw_rad, Eigen::Vector3f::UnitZ()));
+  P_.setZero();
+  for (int i = 0; i < 3; ++i) {
+    P_(kPx + i, kPx + i) = position_std_m[i] * position_std_m[i];
+    P_(kVx + i, kVx + i) = 0.01f * 0.01f;
+    P_(kDx + i, kDx + i) = 0.01f * 0.01f;
+  }
+}
+
+void Ekf::predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only) {
+  if (!(dt_s > 0.0f) || dt_s > 1.0f) return;  // no time passed, or a gap: nothing sane to do
+  const Eigen::Matrix3f R = rotation();
+  const Eigen::Vector3f& w = imu.gyro_rad_s;
+  Eigen::Vector3f f = imu.accel_mps2;
+  if (thrust_axis_only) f.head<2>().setZero();
+  const Eigen::Vector3f g_body = R.transpose() * Eigen::Vector3f(0.0f, 0.0f, -kGravityMps2);
+  const Eigen::Vector3f v = x_.velocity;
+
+  // Linearised error dynamics, F = I + A·dt:
+  //   ṗ = R v           → ∂/∂v = R,       ∂/∂δ = −R [v]×
+  //   v̇ = f + Rᵀg − ω×v → ∂/∂v = −[ω]×,   ∂/∂δ = [Rᵀg]×
+  //   δ̇ = −ω×δ          → ∂/∂δ = −[ω]×
+  StateMatrix F = StateMatrix::Identity();
+  F.block<3, 3>(kPx, kVx) = R * dt_s;
+  F.block<3, 3>(kPx, kDx) = -R * skew(v) * dt_s;
+  F.block<3, 3>(kVx, kVx) += -skew(w) * dt_s;
+  F.block<3, 3>(kVx, kDx) = skew(g_body) * dt_s;
+  F.block<3, 3>(kDx, kDx) += -skew(w) * dt_s;
+  P_ = F * P_ * F.transpose();
+
+  // Mean propagation.
+  const Eigen::Vector3f a_body = f + g_body - w.cross(v);
+  x_.position += R * (v * dt_s + 0.5f * a_body * dt_s * dt_s);
+  x_.velocity += a_body * dt_s;
+  x_.attitude = (x_.attitude * small_rotation(w * dt_s)).normalized();
+
+  // Process noise: white acceleration noise n (body) over dt moves the velocity by n·dt and the
+  // position by R·n·dt²/2, so Q_vv = dt²·Σ, Q_pv = R·dt³/2·Σ, Q_pp = R·dt⁴/4·Σ·Rᵀ (the
+  // Crazyflie keeps only the diagonal); gyro noise drives the attitude error.
+  const Eigen::Vector3f sigma2(noise_.accel_xy_mps2 * noise_.accel_xy_mps2, noise_.accel_xy_mps2 * noise_.accel_xy_mps2,
+                               noise_.accel_z_mps2 * noise_.accel_z_mps2);
+  const Eigen::Matrix3f Sigma = sigma2.asDiagonal();
+  const float dt2 = dt_s * dt_s;
+  const Eigen::Matrix3f Qpv = R * Sigma * (0.5f * dt2 * dt_s);
+  P_.block<3, 3>(kPx, kPx) += R * Sigma * R.transpose() * (0.25f * dt2 * dt2);
+  P_.block<3, 3>(kPx, kVx) += Qpv;
+  P_.block<3, 3>(kVx, kPx) += Qpv.transpose();
+  P_.block<3, 3>(kVx, kVx) += Sigma * dt2;
+  const float att = noise_.gyro_rad_s * dt_s;
+  for (int i = kDx; i <= kDz; ++i) P_(i, i) += att * att;
+
+  for (int i = 0; i < 3; ++i) {
+    x_.position[i] = std::fmax(-kMaxPositionM, std::fmin(kMaxPositionM, x_.position[i]));
+    x_.velocity[i] = std::fmax(-kMaxVelocityMps, std::fmin(kMaxVelocityMps, x_.velocity[i]));
+  }
+  bound_covariance();
+}
+
+FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* status, uint32_t now_us) {
+  SourceStatus scratch;
+  SourceStatus& s = status != nullptr ? *status : scratch;
+  s.fused = false;
+  if (!m.valid || !(m.variance > 0.0f) || !std::isfinite(m.observation) || !std::isfinite(m.predicted)) {
+    ++s.invalid_count;
+    return FuseResult::Invalid;
+  }
+  const Eigen::Matrix<float, kStateDim, 1> PHt = P_ * m.H.transpose();
+  const float S = m.H.dot(PHt.transpose()) + m.variance;
+  const float y = m.observation - m.predicted;
+  s.observation = m.observation;
+  s.innovation = y;
+  s.innovation_variance = S;
+  s.test_ratio = gate > 0.0f ? y * y / (S * gate) : 0.0f;
+  if (!(S > 0.0f) || s.test_ratio > 1.0f) {
+    ++s.rejected_count;
+    return FuseResult::Rejected;
+  }
+  const StateVector K = PHt / S;
+  const StateVector dx = K * y;
+  x_.position += dx.segment<3>(kPx);
+  x_.velocity += dx.segment<3>(kVx);
+  x_.attitude_error += dx.segment<3>(kDx);
+  // Joseph form: P = (I − K H) P (I − K H)ᵀ + K R Kᵀ, symmetric and positive by construction.
+  const StateMatrix IKH = StateMatrix::Identity() - K * m.H;
+  P_ = IKH * P_ * IKH.transpose() + (K * m.variance) * K.transpose();
+  reset_attitude_error();
+  bound_covariance();
+  s.fused = true;
+  ++s.fused_count;
+  s.last_fused_us = now_us;
+  return FuseResult::Fused;
+}
+
+void Ekf::reset_attitude_error() {
+  const Eigen::Vector3f d = x_.attitude_error;
+  if (d.squaredNorm() < 1e-20f) return;
+  // Move the error into the reference quaternion; rotate the covariance with it
+  // (G = I − [δ/2]× on the attitude block, Mueller et al. 2016).
+  x_.attitude = (x_.attitude * small_rotation(d)).normalized();
+  StateMatrix G = StateMatrix::Identity();
+  G.block<3, 3>(kDx, kDx) -= 0.5f * skew(d);
+  P_ = G * P_ * G.transpose();
+  x_.attitude_error.setZero();
+}
+
+void Ekf::bound_covariance() {
+  const StateMatrix sym = 0.5f * (P_ + P_.transpose());
+  P_ = sym;
+  for (int i = 0; i < kStateDim; ++i) {
+    for (int j = 0; j < kStateDim; ++j) {
+      float& p = P_(i, j);
+      if (!std::isfinite(p)) p = (i == j) ? noise_.max_variance : 0.0f;
+      if (i == j) {
+        p = std::fmax(noise_.min_variance, std::fmin(noise_.max_variance, p));
+      } else {
+        p = std::fmax(-noise_.max_variance, std::fmin(noise_.max_variance, p));
+      }
+    }
+  }
+}
+
+}  // namespace landloc::est

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// The filter itself: IMU prediction, one scalar update in Joseph form with an innovation gate,
+// attitude reset, covariance bounds. Knows nothing of sensors; mm_*.cpp say what is measured.
+#pragma once
+
+#include "core/estimation/ekf/ekf_state.hpp"
+
+namespace landloc::est {
+
+struct EkfNoise {
+  // Process noise, REFERENCE.md §4 (Crazyflie defaults): acceleration xy 0.5, z 1.0 m/s²,
+  // gyro 0.1 rad/s.
+  float accel_xy_mps2 = 0.5f;
+  float accel_z_mps2 = 1.0f;
+  float gyro_rad_s = 0.1f;
+  // Covariance bounds (Crazyflie: 1e-6 … 100).
+  float min_variance = 1e-6f;
+  float max_variance = 100.0f;
+};
+
+struct ImuAverage {
+  Eigen::Vector3f gyro_rad_s = Eigen::Vector3f::Zero();
+  Eigen::Vector3f accel_mps2 = Eigen::Vector3f::Zero();  // specific force, body
+};
+
+enum class FuseResult : uint8_t { Fused, Rejected, Invalid };
+
+class Ekf {
+ public:
+  explicit Ekf(const EkfNoise& noise = {}) : noise_(noise) { reset({0, 0, 0}, 0.0f, {1, 1, 1}); }
+
+  // Level attitude at `yaw_rad`, at rest, with the given position standard deviations; the
+  // attitude starts with σ 0.01 rad roll/pitch and 0.01 rad yaw, velocity with σ 0.01 m/s.
+  void reset(const Eigen::Vector3f& position, float yaw_rad, const Eigen::Vector3f& position_std_m);
+
+  // Propagate over dt with the mean IMU of that interval. `thrust_axis_only` is the Crazyflie's
+  // "flying" model (only the body-z specific force is used).
+  void predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only = false);
+
+  // Gate: reject if innovation² > gate · (H P Hᵀ + R); gate ≤ 0 disables it.
+  FuseResult fuse(const ScalarMeasurement& m, float gate, SourceStatus* status, uint32_t now_us);
+
+  const NavState& state() const { return x_; }
+  const StateMatrix& covariance() const { return P_; }
+  Eigen::Vector3f velocity_world() const { return x_.attitude * x_.velocity; }
+  Eigen::Matrix3f rotation() const { return x_.attitude.toRotationMatrix(); }
+  const EkfNoise& noise() const { return noise_; }
+
+  // For tests and offline tools: overwrite the state (the covariance stays).
+  void set_state(const NavState& x) { x_ = x; }
+
+ private:
+  void reset_attitude_error();
+  void bound_covariance();
+
+  EkfNoise noise_;
+  NavState x_;
+  StateMatrix P_;
+};
+
+}  // namespace landloc::est

@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+#include "core/estimation/ekf/estimator.hpp"
+
+#include "core/estimation/ekf/mm_flow.hpp"
+#include "core/estimation/ekf/mm_range.hpp"
+#include "core/estimation/ekf/mm_tof.hpp"
+
+namespace landloc::est {
+
+Estimator::Estimator(const EstimatorConfig& config) : config_(config), ekf_(config.noise) {}
+
+void Estimator::restart_clock() {
+  gyro_sum_.setZero();
+  accel_sum_.setZero();
+  imu_count_ = 0;
+  clock_started_ = false;
+  for (auto& s : status_) s = SourceStatus{};
+}
+
+void Estimator::reset_known(const Eigen::Vector3f& position, float yaw_rad, float position_std_m) {
+  ekf_.reset(position, yaw_rad, Eigen::Vector3f::Constant(position_std_m));
+  restart_clock();
+}
+
+void Estimator::reset_unknown_xy(const Eigen::Vector3f& guess, float yaw_rad, float xy_std_m) {
+  ekf_.reset(guess, yaw_rad, Eigen::Vector3f(xy_std_m, xy_std_m, 0.01f));
+  restart_clock();
+}
+
+void Estimator::add_imu(const ImuSample& imu, uint32_t t_us) {
+  const Eigen::Vector3f g(imu.gyro_rad_s[0], imu.gyro_rad_s[1], imu.gyro_rad_s[2]);
+  const Eigen::Vector3f a(imu.accel_mps2[0], imu.accel_mps2[1], imu.accel_mps2[2]);
+  last_gyro_ = g;
+  if (!clock_started_) {
+    clock_started_ = true;
+    last_predict_us_ = t_us;
+  }
+  gyro_sum_ += g;
+  accel_sum_ += a;
+  ++imu_count_;
+  last_imu_us_ = t_us;
+  if (t_us - last_predict_us_ < config_.predict_period_us) return;  // wrap-safe difference
+  flush_imu();
+}
+
+void Estimator::flush_imu() {
+  const uint32_t elapsed = last_imu_us_ - last_predict_us_;
+  if (imu_count_ == 0 || elapsed == 0) return;
+  ImuAverage avg;
+  avg.gyro_rad_s = gyro_sum_ / static_cast<float>(imu_count_);
+  avg.accel_mps2 = accel_sum_ / static_cast<float>(imu_count_);
+  ekf_.predict(avg, static_cast<float>(elapsed) * 1e-6f, config_.thrust_axis_only);
+  ++predictions_;
+  gyro_sum_.setZero();
+  accel_sum_.setZero();
+  imu_count_ = 0;
+  last_predict_us_ = last_imu_us_;
+}
+
+float Estimator::gate(Source s) const {
+  switch (s) {
+    case Source::Range: return config_.range_gate;
+    case Source::Flow: return config_.flow_gate;
+    case Source::Tof: return config_.tof_gate;
+    case Source::Tdoa: return config_.tdoa_gate;
+  }
+  return 0.0f;
+}
+
+FuseResult Estimator::add_scalar(Source source, const ScalarMeasurement& m, uint32_t t_us) {
+  return ekf_.fuse(m, gate(source), &status_[static_cast<int>(source)], t_us);
+}
+
+FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
+  if (config_.predict_before_update) flush_imu();
+  return add_scalar(Source::Range, range_model(ekf_.state(), m), t_us);
+}
+
+FuseResult Estimator::add_tof(const TofMeasurement& m, uint32_t t_us) {
+  if (config_.predict_before_update) flush_imu();
+  return add_scalar(Source::Tof, tof_model(ekf_.state(), m), t_us);
+}
+
+FuseResult Estimator::add_flow(const FlowMeasurement& m, uint32_t t_us) {
+  if (config_.predict_before_update) flush_imu();
+  const FuseResult x = add_scalar(Source::Flow, flow_model(ekf_.state(), m, last_gyro_, 0), t_us);
+  const FuseResult y = add_scalar(Source::Flow, flow_model(ekf_.state(), m, last_gyro_, 1), t_us);
+  if (x == FuseResult::Fused || y == FuseResult::Fused) return FuseResult::Fused;
+  return (x == FuseResult::Rejected || y == FuseResult::Rejected) ? FuseResult::Rejected : FuseResult::Invalid;
+}
+
+}  // namespace landloc::est

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+// The estimator a drone runs: 1 kHz IMU samples averaged into 100 Hz predictions, measurements
+// fused as they arrive through their model and their innovation gate, a status record per
+// source. Control (when to fuse) lives here; maths in ekf_core; models in mm_*.
+#pragma once
+
+#include <cstdint>
+
+#include "core/estimation/ekf/ekf_core.hpp"
+#include "core/estimation/ekf/measurements.hpp"
+
+namespace landloc::est {
+
+enum class Source : uint8_t { Range = 0, Flow, Tof, Tdoa };
+inline constexpr int kSourceCount = 4;
+
+struct EstimatorConfig {
+  EkfNoise noise{};
+  uint32_t predict_period_us = 10000;  // 100 Hz prediction (REFERENCE.md §4)
+  bool thrust_axis_only = false;       // the Crazyflie's "flying" model; full accelerometer when false
+  // Before fusing a measurement, predict up to the last IMU sample with what has accumulated, so
+  // the state is at most one IMU period (1 ms) old instead of up to one prediction period. The
+  // Crazyflie does not (false): at 1 m/s a 10 ms-old state is up to 1 cm off.
+  bool predict_before_update = true;
+  // Innovation gates on innovation² / (H P Hᵀ + R). 16 = 4σ, Bitcraze's TWR outlier rule
+  // (REFERENCE.md §4: drop if ≥ 4 std off); flow and ToF are not gated by the Crazyflie, so
+  // only gross faults (10σ) are caught there.
+  float range_gate = 16.0f;
+  float flow_gate = 100.0f;
+  float tof_gate = 100.0f;
+  float tdoa_gate = 16.0f;
+};
+
+class Estimator {
+ public:
+  explicit Estimator(const EstimatorConfig& config = {});
+
+  // Known start: position with σ per axis (e.g. a take-off point), level at `yaw_rad`.
+  void reset_known(const Eigen::Vector3f& position, float yaw_rad, float position_std_m = 0.01f);
+  // Unknown horizontal position: x, y with a large σ around `guess_xy`, height known.
+  void reset_unknown_xy(const Eigen::Vector3f& guess, float yaw_rad, float xy_std_m);
+
+  void add_imu(const ImuSample& imu, uint32_t t_us);
+  FuseResult add_range(const RangeMeasurement& m, uint32_t t_us);
+  // Two scalar updates (x, y); Fused when at least one was fused.
+  FuseResult add_flow(const FlowMeasurement& m, uint32_t t_us);
+  FuseResult add_tof(const TofMeasurement& m, uint32_t t_us);
+  // Any scalar model (the door for TDoA and later models), gated with that source's gate.
+  FuseResult add_scalar(Source source, const ScalarMeasurement& m, uint32_t t_us);
+
+  const Ekf& ekf() const { return ekf_; }
+  Ekf& ekf() { return ekf_; }  // for offline tools and tests (e.g. a known initial velocity)
+  const NavState& state() const { return ekf_.state(); }
+  const SourceStatus& status(Source s) const { return status_[static_cast<int>(s)]; }
+  const EstimatorConfig& config() const { return config_; }
+  uint32_t predictions() const { return predictions_; }
+
+ private:
+  float gate(Source s) const;
+  void restart_clock();
+  void flush_imu();
+
+  EstimatorConfig config_;
+  Ekf ekf_;
+  SourceStatus status_[kSourceCount] = {};
+  Eigen::Vector3f gyro_sum_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f accel_sum_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f last_gyro_ = Eigen::Vector3f::Zero();
+  uint32_t imu_count_ = 0;
+  uint32_t last_predict_us_ = 0;
+  uint32_t last_imu_us_ = 0;
+  bool clock_started_ = false;
+  uint32_t predictions_ = 0;
+};
+
+}  // namespace landloc::est
