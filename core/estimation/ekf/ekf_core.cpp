@@ -8,6 +8,10 @@
 namespace landloc::est {
 namespace {
 
+// 9×9 products are written as lazyProduct (coefficient-wise loops): Eigen's blocked GEMM path,
+// chosen for fixed sizes ≥ 8, references malloc/free even when it never calls them, and the
+// Cortex-M4 build rejects any heap symbol.
+
 Eigen::Matrix3f skew(const Eigen::Vector3f& v) {
   Eigen::Matrix3f m;
   m << 0.0f, -v.z(), v.y(), v.z(), 0.0f, -v.x(), -v.y(), v.x(), 0.0f;
@@ -58,7 +62,7 @@ void Ekf::predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only) {
   F.block<3, 3>(kVx, kVx) += -skew(w) * dt_s;
   F.block<3, 3>(kVx, kDx) = skew(g_body) * dt_s;
   F.block<3, 3>(kDx, kDx) += -skew(w) * dt_s;
-  P_ = F * P_ * F.transpose();
+  P_ = F.lazyProduct(P_).eval().lazyProduct(F.transpose());
 
   // Mean propagation.
   const Eigen::Vector3f a_body = f + g_body - w.cross(v);
@@ -96,7 +100,7 @@ FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* statu
     ++s.invalid_count;
     return FuseResult::Invalid;
   }
-  const Eigen::Matrix<float, kStateDim, 1> PHt = P_ * m.H.transpose();
+  const Eigen::Matrix<float, kStateDim, 1> PHt = P_.lazyProduct(m.H.transpose());
   const float S = m.H.dot(PHt.transpose()) + m.variance;
   const float y = m.observation - m.predicted;
   s.observation = m.observation;
@@ -114,7 +118,7 @@ FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* statu
   x_.attitude_error += dx.segment<3>(kDx);
   // Joseph form: P = (I − K H) P (I − K H)ᵀ + K R Kᵀ, symmetric and positive by construction.
   const StateMatrix IKH = StateMatrix::Identity() - K * m.H;
-  P_ = IKH * P_ * IKH.transpose() + (K * m.variance) * K.transpose();
+  P_ = IKH.lazyProduct(P_).eval().lazyProduct(IKH.transpose()) + (K * m.variance).lazyProduct(K.transpose());
   reset_attitude_error();
   bound_covariance();
   s.fused = true;
@@ -131,7 +135,7 @@ void Ekf::reset_attitude_error() {
   x_.attitude = (x_.attitude * small_rotation(d)).normalized();
   StateMatrix G = StateMatrix::Identity();
   G.block<3, 3>(kDx, kDx) -= 0.5f * skew(d);
-  P_ = G * P_ * G.transpose();
+  P_ = G.lazyProduct(P_).eval().lazyProduct(G.transpose());
   x_.attitude_error.setZero();
 }
 
