@@ -26,6 +26,7 @@ add_executable(landloc_tests
 # Later areas add test files by folder (one concept per folder).
 file(GLOB LANDLOC_AREA_TESTS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/estimation/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/swarm/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/vehicle/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/sensors/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*_test.cpp)

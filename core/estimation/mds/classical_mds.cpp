@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: MIT
+#include "core/estimation/mds/classical_mds.hpp"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "core/estimation/mds/symmetric_eigen.hpp"
+
+namespace landloc::est {
+
+const char* to_string(MdsStatus status) {
+  switch (status) {
+    case MdsStatus::Ok: return "ok";
+    case MdsStatus::BadSize: return "need at least dims + 1 and at most 16 anchors";
+    case MdsStatus::BadDistances: return "distance matrix not symmetric, negative, non-finite or with a non-zero diagonal";
+    case MdsStatus::Degenerate: return "anchors do not span the requested dimensions";
+  }
+  return "invalid status";
+}
+
+MdsResult classical_mds(const DistanceMatrix& d, int dims) {
+  MdsResult out;
+  const int n = static_cast<int>(d.rows());
+  if (dims < 2 || dims > 3 || n != d.cols() || n < dims + 1 || n > kMaxMdsAnchors) return out;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const float v = d(i, j);
+      const bool bad = !std::isfinite(v) || v < 0.0f || (i == j && v > 1e-6f) || std::fabs(v - d(j, i)) > 1e-3f * (1.0f + v);
+      if (bad) {
+        out.status = MdsStatus::BadDistances;
+        return out;
+      }
+    }
+  }
+  // B = −½ J D² J with J = I − 11ᵀ/n: double centring of the squared distances.
+  DistanceMatrix sq = d.cwiseProduct(d);
+  const Eigen::Matrix<float, Eigen::Dynamic, 1, 0, kMaxMdsAnchors, 1> row_mean = sq.rowwise().mean();
+  const float all_mean = row_mean.mean();
+  DistanceMatrix B(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) B(i, j) = -0.5f * (sq(i, j) - row_mean(i) - row_mean(j) + all_mean);
+  }
+  const SymmetricEigen eig = symmetric_eigen(B);
+  if (!eig.converged) {
+    out.status = MdsStatus::Degenerate;
+    return out;
+  }
+  // The largest `dims` eigenvalues give the coordinates X = V·√Λ (paper §IV-C).
+  out.coordinates = MdsCoordinates::Zero(n, 3);
+  const float largest = eig.values(0);
+  for (int k = 0; k < dims; ++k) {
+    const float lambda = eig.values(k);
+    if (!(lambda > 1e-6f * largest) || !(lambda > 0.0f)) {
+      out.status = MdsStatus::Degenerate;
+      return out;
+    }
+    out.coordinates.col(k) = eig.vectors.col(k) * std::sqrt(lambda);
+  }
+  float s = 0.0f;
+  int pairs = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const float e = (out.coordinates.row(i) - out.coordinates.row(j)).norm() - d(i, j);
+      s += e * e;
+      ++pairs;
+    }
+  }
+  out.stress = std::sqrt(s / static_cast<float>(pairs));
+  out.status = MdsStatus::Ok;
+  return out;
+}
+
+bool fix_gauge(MdsCoordinates& x, int dims) {
+  const int n = static_cast<int>(x.rows());
+  if (n < 2) return false;
+  const Eigen::RowVector3f origin = x.row(0);
+  for (int i = 0; i < n; ++i) x.row(i) -= origin;
+  const Eigen::Vector3f a1 = x.row(1).transpose();
+  if (a1.norm() < 1e-6f) return false;
+  // Rotation taking anchor 1 onto +x: in 2D about z; in 3D the shortest rotation.
+  Eigen::Matrix3f R = Eigen::Matrix3f::Identity();
+  if (dims == 2) {
+    const float c = a1.x() / a1.head<2>().norm(), s = a1.y() / a1.head<2>().norm();
+    R << c, s, 0, -s, c, 0, 0, 0, 1;
+  } else {
+    // Shortest rotation of a1 onto +x (Quaternion::FromTwoVectors would pull in an SVD, and with
+    // it heap symbols, for its antiparallel case).
+    const Eigen::Vector3f u = a1.normalized();
+    const Eigen::Vector3f axis = u.cross(Eigen::Vector3f::UnitX());
+    const float sin_a = axis.norm(), cos_a = u.x();
+    if (sin_a > 1e-6f) {
+      R = Eigen::AngleAxisf(std::atan2(sin_a, cos_a), axis / sin_a).toRotationMatrix();
+    } else if (cos_a < 0.0f) {
+      R = Eigen::AngleAxisf(3.14159265f, Eigen::Vector3f::UnitZ()).toRotationMatrix();
+    }
+  }
+  for (int i = 0; i < n; ++i) x.row(i) = (R * x.row(i).transpose()).transpose();
+  if (n > 2 && x(2, 1) < 0.0f) x.col(1) = -x.col(1);
+  if (dims == 3) {
+    if (n > 2) {
+      // Rotate about x so that anchor 2 lies in the x–y plane (y > 0).
+      const float ang = std::atan2(x(2, 2), x(2, 1));
+      const Eigen::Matrix3f Rx = Eigen::AngleAxisf(-ang, Eigen::Vector3f::UnitX()).toRotationMatrix();
+      for (int i = 0; i < n; ++i) x.row(i) = (Rx * x.row(i).transpose()).transpose();
+    }
+    if (n > 3 && x(3, 2) < 0.0f) x.col(2) = -x.col(2);
+  }
+  return true;
+}
+
+}  // namespace landloc::est
