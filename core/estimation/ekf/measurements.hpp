@@ -26,7 +26,9 @@ struct FlowMeasurement {
   float dpixel_x = 0.0f;
   float dpixel_y = 0.0f;
   float dt_s = 0.01f;
-  float std_px = 2.0f;  // REFERENCE.md §4
+  // σ in these (scaled) units: the Crazyflie's 2 raw counts (REFERENCE.md §4) × 0.1. Taking 2 in
+  // scaled units makes flow ten times too weak and a flow-only hover drifts by metres.
+  float std_px = 0.2f;
 };
 
 // VL53L1x distance to the floor along the body −z axis.
