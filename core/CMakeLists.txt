@@ -10,7 +10,7 @@ add_library(landloc_core STATIC
   uwb/ranging/twr_initiator.cpp
   uwb/ranging/twr_responder.cpp
 )
-file(GLOB_RECURSE LANDLOC_CORE_ESTIMATION CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/estimation/*.cpp)
+file(GLOB_RECURSE LANDLOC_CORE_ESTIMATION CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/estimation/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/swarm/*.cpp)
 target_sources(landloc_core PRIVATE ${LANDLOC_CORE_ESTIMATION})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(landloc_core PUBLIC Eigen3::Eigen)

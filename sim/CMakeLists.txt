@@ -11,6 +11,7 @@ add_library(landloc_sim STATIC
   uwb/sim_radio.cpp
   uwb/foreign_transmitter.cpp
   uwb/uwb_device.cpp
+  uwb/tdma_poller.cpp
 )
 file(GLOB LANDLOC_SIM_AREAS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/*.cpp

@@ -47,6 +47,7 @@ TimeoutUs Node::on_event(Radio& radio, const RadioEvent& event) {
       ++counters_.decode_errors[static_cast<uint8_t>(status)];
       return ignore_frame(radio);
     }
+    if (monitor_ != nullptr) monitor_->on_frame_heard(frame, event);
     if (!is_for(frame, id_)) {
       ++counters_.not_for_us;
       return ignore_frame(radio);

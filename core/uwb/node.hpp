@@ -14,6 +14,26 @@ namespace landloc::uwb {
 
 enum class Role : uint8_t { Responder, Initiator };
 
+// Whatever the firmware loop (or the simulator) hands radio events to: a Node, or a role that
+// wraps one. Returns the next software timeout.
+class EventHandler {
+ public:
+  virtual TimeoutUs on_event(Radio& radio, const RadioEvent& event) = 0;
+
+ protected:
+  ~EventHandler() = default;
+};
+
+// Sees every valid USL frame the radio received, before the destination filter: how an
+// anchor-drone overhears AD0's poll to a mission-drone and times its own slot (paper §IV).
+class FrameMonitor {
+ public:
+  virtual void on_frame_heard(const Frame& frame, const RadioEvent& event) = 0;
+
+ protected:
+  ~FrameMonitor() = default;
+};
+
 class Protocol {
  public:
   // A decoded frame for this node, of a type this protocol is attached to (or, while it owns the
@@ -39,7 +59,7 @@ struct NodeCounters {
   uint32_t rx_timeouts = 0;
 };
 
-class Node {
+class Node final : public EventHandler {
  public:
   explicit Node(uint8_t id) : id_(id) {}
 
@@ -63,7 +83,8 @@ class Node {
   void release(const Protocol* protocol);
   Protocol* owner() const { return owner_; }
 
-  TimeoutUs on_event(Radio& radio, const RadioEvent& event);
+  TimeoutUs on_event(Radio& radio, const RadioEvent& event) override;
+  void set_monitor(FrameMonitor* monitor) { monitor_ = monitor; }
 
   // Receiver on with no timeout if listening, transceiver idle otherwise.
   TimeoutUs resume(Radio& radio) const;
@@ -78,6 +99,7 @@ class Node {
   bool listening_ = true;
   Protocol* handlers_[kFrameTypeCount] = {};
   Protocol* owner_ = nullptr;
+  FrameMonitor* monitor_ = nullptr;
   NodeCounters counters_{};
 };
 

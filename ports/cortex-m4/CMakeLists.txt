@@ -26,7 +26,8 @@ target_compile_options(landloc_core_m4 PRIVATE -Wall -Wextra -Werror -Wdouble-pr
 
 # The firmware rules, checked on what the compiler really emitted.
 add_custom_command(TARGET landloc_core_m4 POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -DNM=arm-none-eabi-nm -DSIZE=arm-none-eabi-size -DLIB=$<TARGET_FILE:landloc_core_m4>
+  COMMAND ${CMAKE_COMMAND} -DNM=arm-none-eabi-nm -DSIZE=arm-none-eabi-size -DOBJDUMP=arm-none-eabi-objdump
+          -DLIB=$<TARGET_FILE:landloc_core_m4>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake
   VERBATIM)
 
@@ -82,3 +83,6 @@ function(landloc_mcu_program name)
   endif()
 endfunction()
 include(${CMAKE_CURRENT_SOURCE_DIR}/programs.cmake)
+
+# The instruction-count bench (mcu_bench.sh runs it under qemu with an exec trace).
+landloc_mcu_image(mcu_bench bench/instruction_bench.cpp bench/bench_markers.cpp)

@@ -21,7 +21,10 @@ UwbDevice::UwbDevice(EventQueue& queue, Medium& medium, const UwbDeviceConfig& c
   radio_.set_event_sink([this](const uwb::RadioEvent& e) { handle(e); });
 }
 
-void UwbDevice::handle(const uwb::RadioEvent& event) { arm(node_.on_event(radio_, event)); }
+void UwbDevice::handle(const uwb::RadioEvent& event) {
+  uwb::EventHandler& h = handler_ != nullptr ? *handler_ : static_cast<uwb::EventHandler&>(node_);
+  arm(h.on_event(radio_, event));
+}
 
 void UwbDevice::arm(uwb::TimeoutUs timeout_us) {
   queue_.cancel(timer_);
@@ -31,7 +34,7 @@ void UwbDevice::arm(uwb::TimeoutUs timeout_us) {
     timer_ = kNoEvent;
     uwb::RadioEvent e;
     e.type = uwb::RadioEventType::SoftwareTimeout;
-    arm(node_.on_event(radio_, e));
+    handle(e);
   });
 }
 

@@ -48,7 +48,12 @@ class UwbDevice final : public uwb::RangingObserver, public uwb::MessageObserver
   SimRadio& radio() { return radio_; }
   uwb::TwrInitiator& initiator() { return initiator_; }
   uwb::TwrResponder& responder() { return responder_; }
+  uwb::Messenger& messenger() { return messenger_; }
   void set_position(const Eigen::Vector3d& p) { radio_.set_position(p); }
+  // Route radio events to a role that wraps the node (nullptr: the node itself), and re-arm the
+  // software timer with what the caller's own action returned.
+  void set_handler(uwb::EventHandler* handler) { handler_ = handler; }
+  void arm_timeout(uwb::TimeoutUs timeout_us) { arm(timeout_us); }
 
   // Everything this device's stack reported, in order.
   const std::vector<uwb::RangeResult>& results() const { return results_; }
@@ -74,6 +79,7 @@ class UwbDevice final : public uwb::RangingObserver, public uwb::MessageObserver
   uwb::TwrInitiator initiator_;
   uwb::TwrResponder responder_;
   uwb::Messenger messenger_;
+  uwb::EventHandler* handler_ = nullptr;
   EventId timer_ = kNoEvent;
   std::vector<uwb::RangeResult> results_;
   std::vector<ReceivedMessage> messages_;

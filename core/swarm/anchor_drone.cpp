@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+#include "core/swarm/anchor_drone.hpp"
+
+#include "core/swarm/swarm_messages.hpp"
+#include "core/uwb/device_time.hpp"
+
+namespace landloc::swarm {
+namespace {
+
+// 63897.6 ticks per µs, exactly: ×638976 / 10.
+constexpr uint64_t us_to_ticks(uint64_t us) { return us * 638976u / 10u; }
+constexpr int64_t ticks_to_us(int64_t ticks) { return ticks * 10 / 638976; }
+constexpr int64_t kEarlyTicks = 2 * 63898;  // an action this close (2 µs) is due
+
+}  // namespace
+
+AnchorDroneRole::AnchorDroneRole(uwb::Node& node, uwb::TwrInitiator& initiator, uwb::Messenger& messenger,
+                                 const AnchorDroneConfig& config)
+    : node_(node), initiator_(initiator), messenger_(messenger), config_(config) {
+  node_.set_monitor(this);
+}
+
+void AnchorDroneRole::set_position(const float position_m[3]) {
+  for (int i = 0; i < 3; ++i) position_m_[i] = position_m[i];
+}
+
+void AnchorDroneRole::listen(uwb::Radio& radio, bool on) {
+  awake_ = on;
+  node_.set_listening(on);
+  if (node_.owner() == nullptr) node_.resume(radio);
+}
+
+uwb::TimeoutUs AnchorDroneRole::start(uwb::Radio& radio) {
+  running_ = true;
+  const uint64_t now = radio.device_time_ticks();
+  poll_pending_ = leader();
+  next_poll_ticks_ = now;
+  next_md_ = 0;
+  synced_ = heard_this_cycle_ = timed_by_leader_ = false;
+  // A follower listens until it hears AD0; the leader only needs its radio for its exchanges.
+  listen(radio, !leader() || !config_.radio_off_between_slots);
+  return act(radio);
+}
+
+void AnchorDroneRole::stop(uwb::Radio& radio) {
+  running_ = false;
+  poll_pending_ = false;
+  listen(radio, true);  // back to a plain USL responder
+}
+
+void AnchorDroneRole::announce_mission_drones(uint8_t n) {
+  if (!leader() || n == 0) return;
+  config_.mission_drones = n;
+  announce_pending_ = true;
+}
+
+void AnchorDroneRole::poll(uwb::Radio& radio, uint8_t md) {
+  const uint8_t dst = static_cast<uint8_t>(config_.first_md_id + md);
+  const uwb::StartResult r = initiator_.start(radio, dst, uwb::TwrMethod::DoubleSided3, position_m_);
+  if (r.status == uwb::RangeStatus::Ok) {
+    ++counters_.polls_started;
+    node_deadline_ticks_ = uwb::add40(radio.device_time_ticks(), static_cast<int64_t>(us_to_ticks(r.timeout_us)));
+    node_deadline_valid_ = true;
+  } else {
+    ++counters_.polls_refused;
+  }
+}
+
+void AnchorDroneRole::on_frame_heard(const uwb::Frame& frame, const uwb::RadioEvent& event) {
+  if (!running_) return;
+  uint8_t n = 0;
+  if (frame.src == ad_id(0) && decode_md_count(frame, &n)) {
+    config_.mission_drones = n;
+    return;
+  }
+  const bool poll = frame.type == uwb::FrameType::RangeInitCoords || frame.type == uwb::FrameType::RangeInit;
+  if (leader() || !poll || frame.src != ad_id(0) || !is_md(frame.dst)) return;
+  ++counters_.leader_polls_heard;
+  synced_ = true;
+  heard_this_cycle_ = true;
+  timed_by_leader_ = true;
+  // AD0's poll RMARKER left at about event.timestamp (ToF ≪ slot): our slot starts i·slot later.
+  next_poll_ticks_ = uwb::add40(event.timestamp_ticks, static_cast<int64_t>(us_to_ticks(uint64_t{config_.index} * config_.slot_us)));
+  next_md_ = static_cast<uint8_t>(frame.dst - config_.first_md_id);
+  poll_pending_ = true;
+}
+
+uwb::TimeoutUs AnchorDroneRole::on_event(uwb::Radio& radio, const uwb::RadioEvent& event) {
+  uwb::TimeoutUs node_timeout = uwb::kNoTimeout;
+  const uint64_t now = radio.device_time_ticks();
+  const bool for_node = event.type != uwb::RadioEventType::SoftwareTimeout ||
+                        (node_deadline_valid_ && uwb::diff40(node_deadline_ticks_, now) <= kEarlyTicks);
+  if (for_node) {
+    node_deadline_valid_ = false;
+    node_timeout = node_.on_event(radio, event);
+    if (node_timeout != uwb::kNoTimeout) {
+      node_deadline_ticks_ = uwb::add40(now, static_cast<int64_t>(us_to_ticks(node_timeout)));
+      node_deadline_valid_ = true;
+    }
+  }
+  const uwb::TimeoutUs role_timeout = act(radio);
+  if (!node_deadline_valid_) return role_timeout;
+  const int64_t left = ticks_to_us(uwb::diff40(node_deadline_ticks_, radio.device_time_ticks()));
+  const uwb::TimeoutUs node_left = left < 1 ? 1u : static_cast<uwb::TimeoutUs>(left);
+  return node_left < role_timeout ? node_left : role_timeout;
+}
+
+uwb::TimeoutUs AnchorDroneRole::act(uwb::Radio& radio) {
+  if (!running_) return uwb::kNoTimeout;
+  const uint64_t now = radio.device_time_ticks();
+  const uint64_t cycle = us_to_ticks(uint64_t{config_.anchors} * config_.slot_us);
+  const bool exchange_running = initiator_.busy() || node_.owner() != nullptr;
+
+  if (poll_pending_ && !exchange_running && uwb::diff40(next_poll_ticks_, now) <= kEarlyTicks) {
+    if (leader() && announce_pending_) {
+      // The broadcast takes AD0's slot this cycle.
+      uint8_t payload[2];
+      const uint8_t n = encode_md_count(config_.mission_drones, payload);
+      if (messenger_.send_msg(radio, uwb::kBroadcastId, payload, n) == uwb::MessageStatus::Ok) announce_pending_ = false;
+    } else {
+      if (!leader() && !timed_by_leader_) ++counters_.leader_polls_missed;
+      poll(radio, next_md_);
+    }
+    const uint8_t n_md = config_.mission_drones == 0 ? 1 : config_.mission_drones;
+    next_md_ = static_cast<uint8_t>((next_md_ + 1) % n_md);
+    next_poll_ticks_ = uwb::add40(next_poll_ticks_, static_cast<int64_t>(cycle));
+    if (!leader()) {
+      // Predict AD0's next poll (one cycle on) and keep that slot unless a heard poll re-times it.
+      const int64_t back = static_cast<int64_t>(us_to_ticks(uint64_t{config_.index} * config_.slot_us + config_.wake_guard_us));
+      wake_ticks_ = uwb::add40(next_poll_ticks_, -back);
+      heard_this_cycle_ = timed_by_leader_ = false;
+    }
+  }
+
+  if (config_.radio_off_between_slots && !initiator_.busy() && node_.owner() == nullptr) {
+    const bool should_listen = !leader() && (!synced_ || (!heard_this_cycle_ && uwb::diff40(now, wake_ticks_) >= 0));
+    if (should_listen != awake_) listen(radio, should_listen);
+  }
+
+  // Next action: the pending poll, or (follower) the wake-up.
+  int64_t next = poll_pending_ ? uwb::diff40(next_poll_ticks_, now) : INT64_MAX;
+  if (!leader() && !awake_) {
+    const int64_t w = uwb::diff40(wake_ticks_, now);
+    if (w > 0 && w < next) next = w;
+  }
+  if (next == INT64_MAX) return uwb::kNoTimeout;
+  const int64_t us = ticks_to_us(next);
+  return us < 1 ? 1u : static_cast<uwb::TimeoutUs>(us);
+}
+
+}  // namespace landloc::swarm

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+// Operations whose executed instructions mcu_bench.sh counts on qemu netduinoplus2 (STM32F405,
+// -Os hard float). Each runs once: the emulator has no cache or branch predictor to warm up, so
+// the count depends only on the code path and the data. A count covers the operation's own
+// function (loading its inputs from the context, calling core/, storing the results).
+//   calibration_*    checks the counting itself (mcu_bench.sh subtracts calibration_empty from
+//                    every count and requires calibration_nop10 to give 10)
+//   frame_encode     a DS-TWR final (the largest ranging frame, 13-byte payload): payload codec
+//                    + header into a TX buffer, as TwrInitiator sends it
+//   frame_decode     the same frame from an RX buffer (17 bytes + FCS): header, then payload
+//   ds_twr_tof       asymmetric DS-TWR ToF from four intervals (ds_twr_tof_ticks)
+//   ds_twr_ratio_tof MILUV's double-response form (ds_twr_ratio_tof_ticks)
+// The EKF (predict, range/flow/ToF updates) and MDS (4, 8, 16 anchors) are added the same way:
+// a context, an operation and one measure() call each, under the keys of bench/results.json's
+// "mcu_instructions" (ekf_predict, ekf_update_range, …, mds_16).
+#include <cstdint>
+
+#include "core/uwb/frame.hpp"
+#include "core/uwb/ranging/ds_twr.hpp"
+#include "core/uwb/ranging/twr_payloads.hpp"
+#include "ports/cortex-m4/bench/bench_markers.hpp"
+
+using landloc::mcu::measure;
+using landloc::mcu::Report;
+using namespace landloc::uwb;
+
+namespace {
+
+struct FrameCase {
+  FinalPayload final_msg;
+  Frame frame;
+  uint8_t wire[kMaxFrameLength];
+  size_t wire_length;
+  DecodeStatus frame_status;
+  PayloadStatus payload_status;
+  FinalPayload decoded;
+};
+
+template <typename T>
+T& as(void* context) {
+  return *static_cast<T*>(context);
+}
+
+struct TofCase {
+  const char* key;
+  landloc::mcu::BenchOperation operation;
+  uint32_t a, b, c, d;  // Ra, Db, Rb, Da or Ra, Db, Ra2, Db2
+  float expected_ticks;
+  float tof_ticks;
+  bool ok;
+};
+
+// The ToF function is a template argument, so it is inlined as at a real call site.
+template <bool (*tof_ticks)(uint32_t, uint32_t, uint32_t, uint32_t, float*)>
+void tof_operation(void* context) {
+  TofCase& x = as<TofCase>(context);
+  x.ok = tof_ticks(x.a, x.b, x.c, x.d, &x.tof_ticks);
+}
+
+}  // namespace
+
+int landloc_run_checks(Report& r) {
+  measure(r, "calibration_empty", [](void*) {}, nullptr);
+  measure(r, "calibration_nop10", [](void*) { asm volatile("nop\n nop\n nop\n nop\n nop\n nop\n nop\n nop\n nop\n nop"); },
+          nullptr);
+
+  FrameCase f{};
+  f.final_msg = {42, 0xFFFFF000u, 0x0354A2B1u, 0x0412C0DEu};
+  f.frame.src = 3;
+  f.frame.dst = 9;
+  measure(r, "frame_encode", [](void* c) {
+    FrameCase& x = as<FrameCase>(c);
+    encode_final(x.final_msg, true, &x.frame);
+    x.wire_length = encode_frame(x.frame, x.wire, sizeof x.wire);
+  }, &f);
+  r.check(f.wire_length == kHeaderLength + 13, "frame_encode wrote a 17-byte final");
+  f.wire_length += kFcsLength;  // as the radio delivers it
+  measure(r, "frame_decode", [](void* c) {
+    FrameCase& x = as<FrameCase>(c);
+    x.frame_status = decode_frame(x.wire, x.wire_length, &x.frame);
+    if (x.frame_status == DecodeStatus::Ok) x.payload_status = decode_final(x.frame, &x.decoded);
+  }, &f);
+  r.check(f.frame_status == DecodeStatus::Ok && f.payload_status == PayloadStatus::Ok &&
+              f.decoded.final_tx == f.final_msg.final_tx,
+          "frame_decode got the final back");
+
+  // A 5 m exchange with 850 uus replies and ±20 ppm crystals; ToF 700 ticks with a 312 µs reply
+  // and a second response 1.5 ms later, +10/−7 ppm (the synthetic cases of ds_twr_check.cpp).
+  TofCase tof_cases[] = {
+      {"ds_twr_tof", tof_operation<ds_twr_tof_ticks>, 55708846u, 55704486u, 72417964u, 72418728u, 1066.0f, 0.0f, false},
+      {"ds_twr_ratio_tof", tof_operation<ds_twr_ratio_tof_ticks>, 19937650u, 19935911u, 95847358u, 95845729u, 700.0f,
+       0.0f, false},
+  };
+  for (TofCase& t : tof_cases) {
+    measure(r, t.key, t.operation, &t);
+    r.check(t.ok && t.tof_ticks > t.expected_ticks - 1.0f && t.tof_ticks < t.expected_ticks + 1.0f, t.key);
+  }
+  return r.failures();
+}
