@@ -23,6 +23,9 @@ if(LANDLOC_EIGEN_INCLUDE_DIR)
   target_include_directories(landloc_core_m4 SYSTEM PUBLIC ${LANDLOC_EIGEN_INCLUDE_DIR})
 endif()
 target_compile_options(landloc_core_m4 PRIVATE -Wall -Wextra -Werror -Wdouble-promotion)
+# Firmware build: no asserts (newlib's __assert_func pulls in abort, stdio and the syscalls),
+# no Eigen heap and no SIMD (the M4 has none).
+target_compile_definitions(landloc_core_m4 PUBLIC NDEBUG EIGEN_NO_DEBUG EIGEN_NO_MALLOC EIGEN_DONT_VECTORIZE)
 
 # The firmware rules, checked on what the compiler really emitted.
 add_custom_command(TARGET landloc_core_m4 POST_BUILD

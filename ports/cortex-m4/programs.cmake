@@ -9,3 +9,4 @@
 landloc_mcu_program(frame_codec SOURCES programs/frame_codec_check.cpp)
 landloc_mcu_program(ds_twr SOURCES programs/ds_twr_check.cpp
   GENERATOR programs/miluv_rows_gen.cpp INPUT ${LANDLOC_SHARED_DATA}/miluv/range_data.csv HEADER miluv_ds_twr_rows.hpp)
+landloc_mcu_program(mds SOURCES programs/mds_check.cpp)

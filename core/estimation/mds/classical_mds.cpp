@@ -96,6 +96,8 @@ bool fix_gauge(MdsCoordinates& x, int dims) {
     }
   }
   for (int i = 0; i < n; ++i) x.row(i) = (R * x.row(i).transpose()).transpose();
+  // Anchor 2 on the x axis (collinear with 0 and 1) leaves the frame undefined.
+  if (n > 2 && x.block<1, 2>(2, 1).norm() < 1e-3f * a1.norm()) return false;
   if (n > 2 && x(2, 1) < 0.0f) x.col(1) = -x.col(1);
   if (dims == 3) {
     if (n > 2) {

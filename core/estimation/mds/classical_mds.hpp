@@ -33,7 +33,8 @@ struct MdsResult {
 MdsResult classical_mds(const DistanceMatrix& distances, int dims);
 
 // Gauge of the paper: translate anchor 0 to the origin, rotate anchor 1 onto +x, reflect so that
-// anchor 2 has y > 0 (and, in 3D, anchor 3 z > 0). Returns false when anchors 0 and 1 coincide.
+// anchor 2 has y > 0 (and, in 3D, anchor 3 z > 0). Returns false when anchors 0 and 1 coincide
+// or anchor 2 lies on their line.
 bool fix_gauge(MdsCoordinates& coordinates, int dims);
 
 }  // namespace landloc::est

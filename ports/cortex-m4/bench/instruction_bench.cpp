@@ -13,8 +13,14 @@
 // The EKF (predict, range/flow/ToF updates) and MDS (4, 8, 16 anchors) are added the same way:
 // a context, an operation and one measure() call each, under the keys of bench/results.json's
 // "mcu_instructions" (ekf_predict, ekf_update_range, …, mds_16).
+#include <cmath>
 #include <cstdint>
 
+#include "core/estimation/ekf/ekf_core.hpp"
+#include "core/estimation/ekf/mm_flow.hpp"
+#include "core/estimation/ekf/mm_range.hpp"
+#include "core/estimation/ekf/mm_tof.hpp"
+#include "core/estimation/mds/classical_mds.hpp"
 #include "core/uwb/frame.hpp"
 #include "core/uwb/ranging/ds_twr.hpp"
 #include "core/uwb/ranging/twr_payloads.hpp"
@@ -57,6 +63,44 @@ void tof_operation(void* context) {
   x.ok = tof_ticks(x.a, x.b, x.c, x.d, &x.tof_ticks);
 }
 
+// One EKF step of each kind on a hovering, slightly tilted drone: predict over 10 ms, then one
+// scalar update per model (flow = its two scalar updates).
+struct EkfCase {
+  landloc::est::Ekf ekf;
+  landloc::est::ImuAverage imu;
+  landloc::est::RangeMeasurement range;
+  landloc::est::FlowMeasurement flow;
+  landloc::est::TofMeasurement tof;
+  landloc::est::SourceStatus status;
+  int fused = 0;
+};
+
+struct MdsCase {
+  landloc::est::DistanceMatrix d;
+  landloc::est::MdsResult result;
+  bool gauge_ok = false;
+};
+
+void mds_operation(void* c) {
+  MdsCase& x = as<MdsCase>(c);
+  x.result = landloc::est::classical_mds(x.d, x.d.rows() == 4 ? 2 : 3);
+  x.gauge_ok = landloc::est::fix_gauge(x.result.coordinates, x.d.rows() == 4 ? 2 : 3);
+}
+
+void make_mds_case(int n, MdsCase* c) {
+  landloc::est::MdsCoordinates p = landloc::est::MdsCoordinates::Zero(n, 3);
+  for (int i = 0; i < n; ++i) {  // a spiral: no three of the first anchors collinear
+    const float a = 1.3f * static_cast<float>(i), rad = 2.5f - 0.08f * static_cast<float>(i);
+    p(i, 0) = rad * std::cos(a);
+    p(i, 1) = rad * std::sin(a);
+    p(i, 2) = n == 4 ? 0.0f : 0.4f * static_cast<float>(i % 3) + 0.05f * static_cast<float>(i);
+  }
+  c->d.resize(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) c->d(i, j) = (p.row(i) - p.row(j)).norm();
+  }
+}
+
 }  // namespace
 
 int landloc_run_checks(Report& r) {
@@ -94,6 +138,48 @@ int landloc_run_checks(Report& r) {
   for (TofCase& t : tof_cases) {
     measure(r, t.key, t.operation, &t);
     r.check(t.ok && t.tof_ticks > t.expected_ticks - 1.0f && t.tof_ticks < t.expected_ticks + 1.0f, t.key);
+  }
+
+  using namespace landloc::est;
+  static EkfCase e;  // static storage: the 9×9 covariance is 324 B, kept off the small stack
+  e.ekf.reset(Eigen::Vector3f(0.5f, 0.2f, 0.8f), 0.1f, Eigen::Vector3f(0.1f, 0.1f, 0.1f));
+  e.imu.accel_mps2 = Eigen::Vector3f(0.1f, -0.2f, 9.81f);
+  e.imu.gyro_rad_s = Eigen::Vector3f(0.01f, 0.02f, -0.01f);
+  e.range.anchor_m[0] = -2.0f;
+  e.range.anchor_m[1] = 2.0f;
+  e.range.distance_m = 3.4f;
+  e.range.std_m = 0.1f;
+  e.flow.dpixel_x = 0.05f;
+  e.tof.distance_m = 0.81f;
+  measure(r, "ekf_predict", [](void* c) {
+    EkfCase& x = as<EkfCase>(c);
+    x.ekf.predict(x.imu, 0.01f);
+  }, &e);
+  measure(r, "ekf_update_range", [](void* c) {
+    EkfCase& x = as<EkfCase>(c);
+    x.fused += x.ekf.fuse(range_model(x.ekf.state(), x.range), 16.0f, &x.status, 0) == FuseResult::Fused;
+  }, &e);
+  measure(r, "ekf_update_flow", [](void* c) {
+    EkfCase& x = as<EkfCase>(c);
+    const Eigen::Vector3f gyro(0.01f, 0.0f, 0.0f);
+    x.fused += x.ekf.fuse(flow_model(x.ekf.state(), x.flow, gyro, 0), 100.0f, &x.status, 0) == FuseResult::Fused;
+    x.fused += x.ekf.fuse(flow_model(x.ekf.state(), x.flow, gyro, 1), 100.0f, &x.status, 0) == FuseResult::Fused;
+  }, &e);
+  measure(r, "ekf_update_tof", [](void* c) {
+    EkfCase& x = as<EkfCase>(c);
+    x.fused += x.ekf.fuse(tof_model(x.ekf.state(), x.tof), 100.0f, &x.status, 0) == FuseResult::Fused;
+  }, &e);
+  r.check(e.fused == 4, "every EKF update was fused (no early exit measured)");
+
+  static MdsCase m;
+  const struct {
+    const char* key;
+    int n;
+  } mds_cases[] = {{"mds_4", 4}, {"mds_8", 8}, {"mds_16", 16}};
+  for (const auto& k : mds_cases) {
+    make_mds_case(k.n, &m);
+    measure(r, k.key, mds_operation, &m);
+    r.check(m.result.status == MdsStatus::Ok && m.gauge_ok && m.result.stress < 1e-3f, k.key);
   }
   return r.failures();
 }

@@ -1,0 +1,214 @@
+/* SPDX-License-Identifier: MIT
+ *
+ * The crazyflie-firmware API that the landloc port uses: exactly the functions, variables and
+ * types it references, each under the firmware header that declares it, with the signatures of
+ * crazyflie-firmware master (checked 2026-08, bitcraze/crazyflie-firmware 2a18fc29, vendor
+ * libdw1000 c472ae93, FreeRTOS-Kernel 3604527e as that tree pins them).
+ *
+ * Two uses:
+ *  - CI (no firmware tree): with LANDLOC_CF_API_ONLY defined, src/cf_firmware.h includes this file
+ *    instead of the firmware headers, so the port cross-compiles and links (relocatably) against
+ *    these declarations; ci/check_port.sh then requires the port's unresolved symbols to be
+ *    exactly the functions and variables declared below.
+ *  - Firmware build: src/api_check.c includes the real headers first and then this file with
+ *    LANDLOC_CF_API_PROTOTYPES_ONLY, so the C compiler rejects any prototype below that differs
+ *    from the firmware's ("conflicting types").
+ *
+ * Written from the firmware's headers; no firmware code is copied.
+ */
+#ifndef LANDLOC_CF_FIRMWARE_API_H
+#define LANDLOC_CF_FIRMWARE_API_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifndef LANDLOC_CF_API_PROTOTYPES_ONLY
+/* ---- types (CI only; the firmware build takes them from the real headers) ------------------ */
+
+/* FreeRTOS portable/GCC/ARM_CM4F/portmacro.h (configUSE_16_BIT_TICKS 0) */
+typedef long BaseType_t;
+typedef unsigned long UBaseType_t;
+typedef uint32_t TickType_t;
+#define portMAX_DELAY ((TickType_t)0xffffffffUL)
+/* FreeRTOS include/projdefs.h */
+typedef void (*TaskFunction_t)(void*);
+/* FreeRTOS include/task.h */
+struct tskTaskControlBlock;
+typedef struct tskTaskControlBlock* TaskHandle_t;
+
+/* vendor/libdw1000/inc/libdw1000Types.h. The device is used through pointers only. */
+struct dwDevice_s;
+typedef struct dwDevice_s dwDevice_t;
+typedef union dwTime_u {
+  uint8_t raw[5];
+  uint64_t full;
+  struct {
+    uint32_t low32;
+    uint8_t high8;
+  } __attribute__((packed));
+  struct {
+    uint8_t low8;
+    uint32_t high32;
+  } __attribute__((packed));
+} dwTime_t;
+/* vendor/libdw1000/inc/dw1000.h */
+#define NO_SUB 0x00
+#define SYS_STATUS 0x0F
+
+/* src/modules/interface/stabilizer_types.h */
+struct vec3_s {
+  uint32_t timestamp;
+  float x;
+  float y;
+  float z;
+};
+typedef struct vec3_s point_t;
+typedef struct distanceMeasurement_s {
+  union {
+    struct {
+      float x;
+      float y;
+      float z;
+    };
+    float pos[3];
+  };
+  uint8_t anchorId;
+  float distance;
+  float stdDev;
+} distanceMeasurement_t;
+
+/* src/modules/interface/estimator/estimator.h. REDUCED: the firmware's measurement_t union has
+ * one member per measurement type; only `distance` is declared here, because the port only
+ * writes that one through estimatorEnqueueDistance(). Nothing built against this header runs. */
+typedef enum {
+  MeasurementTypeTDOA,
+  MeasurementTypePosition,
+  MeasurementTypePose,
+  MeasurementTypeDistance,
+  MeasurementTypeTOF,
+  MeasurementTypeAbsoluteHeight,
+  MeasurementTypeFlow,
+  MeasurementTypeYawError,
+  MeasurementTypeSweepAngle,
+  MeasurementTypeGyroscope,
+  MeasurementTypeAcceleration,
+  MeasurementTypeBarometer,
+} MeasurementType;
+typedef struct {
+  MeasurementType type;
+  union {
+    distanceMeasurement_t distance;
+  } data;
+} measurement_t;
+
+/* src/deck/drivers/interface/locodeck.h */
+typedef enum uwbEvent_e {
+  eventTimeout,
+  eventPacketReceived,
+  eventPacketSent,
+  eventReceiveTimeout,
+  eventReceiveFailed,
+} uwbEvent_t;
+typedef struct uwbAlgorithm_s {
+  void (*init)(dwDevice_t* dev);
+  uint32_t (*onEvent)(dwDevice_t* dev, uwbEvent_t event);
+  bool (*isRangingOk)();
+  bool (*getAnchorPosition)(const uint8_t anchorId, point_t* position);
+  uint8_t (*getAnchorIdList)(uint8_t unorderedAnchorList[], const int maxListSize);
+  uint8_t (*getActiveAnchorIdList)(uint8_t unorderedAnchorList[], const int maxListSize);
+} uwbAlgorithm_t;
+#define MAX_TIMEOUT portMAX_DELAY
+
+/* src/modules/interface/param.h: the parameter entry type and the type codes the port uses.
+ * The PARAM_GROUP_START / PARAM_ADD / PARAM_GROUP_STOP below are CI STAND-INS written for this
+ * header: they build an array of entries so the C compiler checks every name and address, but
+ * unlike param.h they do not place it in the .param.<group> section the firmware's TOC reads. */
+struct param_s {
+  uint8_t type;
+  uint8_t extended_type;
+  char* name;
+  void* address;
+  void (*callback)(void);
+  void* (*getter)(void);
+};
+#define PARAM_UINT8 (0x00 | (0x00 << 2) | (0x01 << 3))
+#define PARAM_UINT16 (0x01 | (0x00 << 2) | (0x01 << 3))
+#define PARAM_FLOAT (0x02 | (0x01 << 2) | (0x00 << 3))
+#define PARAM_GROUP_START(NAME) \
+  static struct param_s landloc_ci_params_##NAME[] __attribute__((used)) = {{.type = 0x81, .name = #NAME},
+#define PARAM_ADD(TYPE, NAME, ADDRESS) {.type = (TYPE), .name = #NAME, .address = (void*)(ADDRESS)},
+#define PARAM_GROUP_STOP(NAME) {.type = 0x80, .name = "stop_" #NAME}};
+#endif /* LANDLOC_CF_API_PROTOTYPES_ONLY */
+
+/* ---- functions and variables ------------------------------------------------------------------
+ * One declaration per line: ci/check_port.sh reads the names from the lines ending in ");". */
+
+/* FreeRTOS include/task.h (configSTACK_DEPTH_TYPE defaults to uint16_t there) */
+BaseType_t xTaskCreate(TaskFunction_t pxTaskCode, const char* const pcName, const uint16_t usStackDepth, void* const pvParameters, UBaseType_t uxPriority, TaskHandle_t* const pxCreatedTask);
+void vTaskDelay(const TickType_t xTicksToDelay);
+
+/* src/modules/interface/system.h */
+void systemWaitStart(void);
+
+/* src/hal/interface/usec_time.h */
+uint64_t usecTimestamp(void);
+
+/* vendor/libdw1000/inc/libdw1000.h */
+void dwIdle(dwDevice_t* dev);
+void dwNewReceive(dwDevice_t* dev);
+void dwStartReceive(dwDevice_t* dev);
+void dwNewTransmit(dwDevice_t* dev);
+void dwStartTransmit(dwDevice_t* dev);
+void dwWaitForResponse(dwDevice_t* dev, bool val);
+void dwSetTxRxTime(dwDevice_t* dev, const dwTime_t futureTime);
+void dwSetReceiveWaitTimeout(dwDevice_t* dev, uint16_t timeout);
+void dwWriteSystemConfigurationRegister(dwDevice_t* dev);
+void dwSetData(dwDevice_t* dev, uint8_t data[], unsigned int n);
+unsigned int dwGetDataLength(dwDevice_t* dev);
+void dwGetData(dwDevice_t* dev, uint8_t data[], unsigned int n);
+void dwGetTransmitTimestamp(dwDevice_t* dev, dwTime_t* time);
+void dwGetReceiveTimestamp(dwDevice_t* dev, dwTime_t* time);
+void dwGetSystemTimestamp(dwDevice_t* dev, dwTime_t* time);
+float dwGetFirstPathPower(dwDevice_t* dev);
+float dwGetReceivePower(dwDevice_t* dev);
+
+/* vendor/libdw1000/inc/libdw1000Spi.h */
+void dwSpiRead(dwDevice_t* dev, uint8_t regid, uint32_t address, void* data, size_t length);
+void dwSpiWrite(dwDevice_t* dev, uint8_t regid, uint32_t address, const void* data, size_t length);
+void dwSpiWrite8(dwDevice_t* dev, uint8_t regid, uint32_t address, uint8_t data);
+
+/* src/deck/drivers/interface/lpsTwrTag.h: the Loco deck's TWR slot, see src/app_main.cpp */
+extern uwbAlgorithm_t uwbTwrTagAlgorithm;
+
+/* src/modules/interface/estimator/estimator.h (called through estimatorEnqueueDistance) */
+void estimatorEnqueue(const measurement_t* measurement);
+
+/* src/modules/interface/crtp_commander_high_level.h */
+int crtpCommanderHighLevelTakeoff(const float absoluteHeight_m, const float duration_s);
+int crtpCommanderHighLevelLand(const float absoluteHeight_m, const float duration_s);
+int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, const float yaw, const float duration_s, const bool relative);
+
+/* src/modules/interface/app.h: the port DEFINES appInit (app.h: "Implementation can be overwritten") */
+void appInit();
+
+#ifndef LANDLOC_CF_API_PROTOTYPES_ONLY
+/* ---- inline helpers of the firmware headers -------------------------------------------------- */
+/* src/modules/interface/estimator/estimator.h: static inline there too, over estimatorEnqueue(). */
+static inline void estimatorEnqueueDistance(const distanceMeasurement_t* distance) {
+  measurement_t m;
+  m.type = MeasurementTypeDistance;
+  m.data.distance = *distance;
+  estimatorEnqueue(&m);
+}
+#endif
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LANDLOC_CF_FIRMWARE_API_H */

@@ -1,0 +1,28 @@
+# SPDX-License-Identifier: MIT
+# ports/crazyflie checks, include()d from tests/CMakeLists.txt of the host build.
+set(LANDLOC_CF_DIR ${PROJECT_SOURCE_DIR}/ports/crazyflie)
+
+# 1. Cross-compile the app + core/uwb with the firmware's flags against cf_api/firmware_api.h and
+#    check its symbols (skipped with a NOTICE when arm-none-eabi-g++ is missing).
+add_test(NAME crazyflie_port_cross_compiles
+         COMMAND ${LANDLOC_CF_DIR}/ci/check_port.sh ${CMAKE_BINARY_DIR}/crazyflie-port)
+set_tests_properties(crazyflie_port_cross_compiles PROPERTIES LABELS mcu SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# 2. Host unit tests of the port's logic: the real port sources against fakes of the declared
+#    firmware functions (tests/fake_firmware.cpp).
+add_executable(landloc_crazyflie_port_tests
+  ${LANDLOC_CF_DIR}/src/app_config.cpp
+  ${LANDLOC_CF_DIR}/src/app_main.cpp
+  ${LANDLOC_CF_DIR}/src/dw1000_radio.cpp
+  ${LANDLOC_CF_DIR}/src/estimator_sink.cpp
+  ${LANDLOC_CF_DIR}/src/flight_sequence.cpp
+  ${LANDLOC_CF_DIR}/src/loco_algorithm.cpp
+  ${LANDLOC_CF_DIR}/tests/fake_firmware.cpp)
+file(GLOB LANDLOC_CF_TESTS CONFIGURE_DEPENDS ${LANDLOC_CF_DIR}/tests/*_test.cpp)
+target_sources(landloc_crazyflie_port_tests PRIVATE ${LANDLOC_CF_TESTS})
+target_include_directories(landloc_crazyflie_port_tests PRIVATE ${LANDLOC_CF_DIR} ${LANDLOC_CF_DIR}/src ${LANDLOC_CF_DIR}/tests)
+target_compile_definitions(landloc_crazyflie_port_tests PRIVATE LANDLOC_CF_API_ONLY)
+# firmware_api.h mirrors the firmware's C types (anonymous structs in unions): GNU C++, not ISO.
+target_compile_options(landloc_crazyflie_port_tests PRIVATE -Wno-pedantic)
+target_link_libraries(landloc_crazyflie_port_tests PRIVATE landloc_core GTest::gtest_main)
+gtest_discover_tests(landloc_crazyflie_port_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS crazyflie)

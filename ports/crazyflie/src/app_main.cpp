@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+// The out-of-tree app: core's USL stack running as the Loco deck's algorithm, the flight task,
+// and the glue between them and the firmware.
+//
+// How the stack gets the DW1000. crazyflie-firmware's Loco deck driver owns the chip and runs
+// one of its built-in algorithms (locodeck.c algorithmsList: TWR, TDoA2, TDoA3); it has no API to
+// register another. The TWR entry points at the global, writable uwbTwrTagAlgorithm (lpsTwrTag.h),
+// so this app fills that struct with its own callbacks. It does so in appInit(), which app.h lets
+// an app override and which system.c calls from systemInit() before deckInit() creates the deck's
+// task: the deck never runs the stock TWR tag, there is no race, and the deck keeps doing SPI,
+// the IRQ line, its task, its lock and its health probe. app-config selects the TWR mode
+// (CONFIG_DECK_LOCO_ALGORITHM_TWR), so the deck starts it without auto-detection; setting the
+// loco.mode parameter to 2 or 3 switches the deck to the stock TDoA tags, and back to 1 re-runs
+// this app's init.
+#include <cstdint>
+
+#include "app_config.hpp"
+#include "cf_firmware.h"
+#include "estimator_sink.hpp"
+#include "flight_sequence.hpp"
+#include "loco_algorithm.hpp"
+
+namespace landloc::cf {
+namespace {
+
+static_assert(static_cast<int>(eventTimeout) == static_cast<int>(LocoEvent::Timeout), "uwbEvent_t order");
+static_assert(static_cast<int>(eventPacketReceived) == static_cast<int>(LocoEvent::PacketReceived), "uwbEvent_t order");
+static_assert(static_cast<int>(eventPacketSent) == static_cast<int>(LocoEvent::PacketSent), "uwbEvent_t order");
+static_assert(static_cast<int>(eventReceiveTimeout) == static_cast<int>(LocoEvent::ReceiveTimeout), "uwbEvent_t order");
+static_assert(static_cast<int>(eventReceiveFailed) == static_cast<int>(LocoEvent::ReceiveFailed), "uwbEvent_t order");
+static_assert(MAX_TIMEOUT == kWaitForeverMs, "locodeck.h MAX_TIMEOUT");
+
+// Constant-initialized (trivial or constexpr default constructors): no global constructor runs
+// on the Crazyflie, and none is needed. ci/check_port.sh rejects any .init_array entry.
+LocoAlgorithm g_algorithm;
+StockEkfSink g_sink;
+FlightSequence g_flight;
+
+constexpr uint16_t kAppStackWords = 300;  // the flight loop only
+constexpr UBaseType_t kAppPriority = 1;   // as CONFIG_APP_PRIORITY's default
+constexpr TickType_t kFlightLoopTicks = 20;  // 20 ms at the firmware's 1 kHz tick
+
+uint64_t clock_us() { return usecTimestamp(); }
+
+uint32_t now_ms() { return static_cast<uint32_t>(usecTimestamp() / 1000u); }
+
+void run(const FlightStep& s) {
+  switch (s.command) {
+    case FlightCommand::Takeoff: crtpCommanderHighLevelTakeoff(s.position_m[2], s.duration_s); break;
+    case FlightCommand::GoTo:
+      crtpCommanderHighLevelGoTo(s.position_m[0], s.position_m[1], s.position_m[2], 0.0f, s.duration_s, false);
+      break;
+    case FlightCommand::Land: crtpCommanderHighLevelLand(s.position_m[2], s.duration_s); break;
+    case FlightCommand::None: break;
+  }
+}
+
+void app_task(void*) {
+  systemWaitStart();
+  for (;;) {
+    run(g_flight.step(now_ms(), landlocParams.fly != 0, flight_plan_from(landlocParams)));
+    vTaskDelay(kFlightLoopTicks);
+  }
+}
+
+}  // namespace
+}  // namespace landloc::cf
+
+using landloc::cf::g_algorithm;
+
+extern "C" {
+
+// The Loco deck calls these from its task, holding its algorithm lock.
+static void landloc_init(dwDevice_t* dev) {
+  g_algorithm.init(dev, landloc::cf::app_config_from(landlocParams), &landloc::cf::g_sink, &landloc::cf::clock_us);
+}
+
+static uint32_t landloc_on_event(dwDevice_t*, uwbEvent_t event) {
+  if (static_cast<int>(event) < 0 || static_cast<int>(event) > static_cast<int>(eventReceiveFailed)) {
+    return MAX_TIMEOUT;
+  }
+  g_algorithm.update_config(landloc::cf::app_config_from(landlocParams));
+  return g_algorithm.on_event(static_cast<landloc::cf::LocoEvent>(event));
+}
+
+static bool landloc_is_ranging_ok() { return g_algorithm.initialized(); }
+
+static bool landloc_get_anchor_position(const uint8_t anchorId, point_t* position) {
+  float p[3];
+  if (!g_algorithm.anchor_position(anchorId, p)) return false;
+  const uint32_t t = landloc::cf::now_ms();
+  position->timestamp = t != 0 ? t : 1;  // the deck's memory reader takes 0 as "never set"
+  position->x = p[0];
+  position->y = p[1];
+  position->z = p[2];
+  return true;
+}
+
+static uint8_t landloc_get_anchor_ids(uint8_t unorderedAnchorList[], const int maxListSize) {
+  return g_algorithm.anchor_ids(unorderedAnchorList, maxListSize);
+}
+
+static const uwbAlgorithm_t kLandlocAlgorithm = {landloc_init,          landloc_on_event,
+                                                 landloc_is_ranging_ok, landloc_get_anchor_position,
+                                                 landloc_get_anchor_ids, landloc_get_anchor_ids};
+
+void appInit() {
+  uwbTwrTagAlgorithm = kLandlocAlgorithm;
+  xTaskCreate(landloc::cf::app_task, "LANDLOC", landloc::cf::kAppStackWords, nullptr, landloc::cf::kAppPriority,
+              nullptr);
+}
+
+}  // extern "C"

@@ -1,0 +1,3 @@
+// SPDX-License-Identifier: MIT
+// Compiles core/uwb/ranging/twr_responder.cpp into the firmware build (Kbuild cannot list objects outside the app).
+#include "core/uwb/ranging/twr_responder.cpp"

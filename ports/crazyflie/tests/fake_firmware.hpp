@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// Host fakes of the firmware functions cf_api/firmware_api.h declares: a DW1000 behind libdw1000
+// reduced to what the adapter observes (registers it writes, timestamps it reads, a device clock
+// with its own crystal offset, delayed TX that is late when its instant has passed), plus
+// recorders for the estimator, the high-level commander and task creation.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cf_api/firmware_api.h"
+
+enum class FakeMode : uint8_t { Idle, Tx, Rx };
+
+struct dwDevice_s {
+  // Clock: ticks = (global time × 63.8976 GHz) × (1 + ppm·1e-6) + offset.
+  double ppm = 0.0;
+  uint64_t clock_offset_ticks = 0;
+  std::vector<std::string> calls;  // driver calls, in order, with their arguments
+  FakeMode mode = FakeMode::Idle;
+  bool wait4resp = false;
+  bool delayed = false;
+  uint64_t dx_time = 0;
+  bool tx_pending = false;
+  std::vector<uint8_t> tx_data;
+  std::vector<uint8_t> rx_data;
+  uint64_t tx_stamp = 0;  // chip stamps (antenna-delay registers are 0 on the Loco deck)
+  uint64_t rx_stamp = 0;
+  uint16_t rx_fwto = 0;
+  bool rxwtoe_in_driver = false;  // SYS_CFG RXWTOE in the driver's copy
+  bool rxwtoe_on_chip = false;
+  uint32_t w4r_tim = 0;
+  uint8_t sys_status3 = 0;  // SYS_STATUS byte 3 (HPDWARN = 0x08)
+  uint8_t carrier_int[3] = {0, 0, 0};
+  float rx_power_dbm = -80.0f;
+  float first_path_power_dbm = -82.0f;
+  double set_data_takes_s = 0.0;  // global time that passes in dwSetData (SPI)
+};
+
+namespace fake {
+inline constexpr double kTickHz = 128.0 * 499.2e6;
+extern double now_s;  // global time; usecTimestamp() reports it
+uint64_t now_us();
+uint64_t device_ticks(const dwDevice_t& dev, double t_s);
+double time_of_ticks(const dwDevice_t& dev, uint64_t ticks);  // the global time near now_s at which dev reads `ticks`
+extern std::vector<distanceMeasurement_t> distances;
+extern std::vector<std::string> commander;
+extern TaskFunction_t created_task;
+void reset();
+}  // namespace fake
