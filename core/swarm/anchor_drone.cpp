@@ -1,19 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "core/swarm/anchor_drone.hpp"
 
+#include "core/swarm/role_clock.hpp"
 #include "core/swarm/swarm_messages.hpp"
 #include "core/uwb/device_time.hpp"
 
 namespace landloc::swarm {
-namespace {
-
-// 63897.6 ticks per µs, exactly: ×638976 / 10.
-constexpr uint64_t us_to_ticks(uint64_t us) { return us * 638976u / 10u; }
-constexpr int64_t ticks_to_us(int64_t ticks) { return ticks * 10 / 638976; }
-constexpr int64_t kEarlyTicks = 2 * 63898;  // an action this close (2 µs) is due
-
-}  // namespace
-
 AnchorDroneRole::AnchorDroneRole(uwb::Node& node, uwb::TwrInitiator& initiator, uwb::Messenger& messenger,
                                  const AnchorDroneConfig& config)
     : node_(node), initiator_(initiator), messenger_(messenger), config_(config) {
@@ -59,8 +51,7 @@ void AnchorDroneRole::poll(uwb::Radio& radio, uint8_t md) {
   const uwb::StartResult r = initiator_.start(radio, dst, uwb::TwrMethod::DoubleSided3, position_m_);
   if (r.status == uwb::RangeStatus::Ok) {
     ++counters_.polls_started;
-    node_deadline_ticks_ = uwb::add40(radio.device_time_ticks(), static_cast<int64_t>(us_to_ticks(r.timeout_us)));
-    node_deadline_valid_ = true;
+    node_timer_.note(radio, r.timeout_us);
   } else {
     ++counters_.polls_refused;
   }
@@ -86,23 +77,8 @@ void AnchorDroneRole::on_frame_heard(const uwb::Frame& frame, const uwb::RadioEv
 }
 
 uwb::TimeoutUs AnchorDroneRole::on_event(uwb::Radio& radio, const uwb::RadioEvent& event) {
-  uwb::TimeoutUs node_timeout = uwb::kNoTimeout;
-  const uint64_t now = radio.device_time_ticks();
-  const bool for_node = event.type != uwb::RadioEventType::SoftwareTimeout ||
-                        (node_deadline_valid_ && uwb::diff40(node_deadline_ticks_, now) <= kEarlyTicks);
-  if (for_node) {
-    node_deadline_valid_ = false;
-    node_timeout = node_.on_event(radio, event);
-    if (node_timeout != uwb::kNoTimeout) {
-      node_deadline_ticks_ = uwb::add40(now, static_cast<int64_t>(us_to_ticks(node_timeout)));
-      node_deadline_valid_ = true;
-    }
-  }
-  const uwb::TimeoutUs role_timeout = act(radio);
-  if (!node_deadline_valid_) return role_timeout;
-  const int64_t left = ticks_to_us(uwb::diff40(node_deadline_ticks_, radio.device_time_ticks()));
-  const uwb::TimeoutUs node_left = left < 1 ? 1u : static_cast<uwb::TimeoutUs>(left);
-  return node_left < role_timeout ? node_left : role_timeout;
+  node_timer_.forward(node_, radio, event);
+  return node_timer_.merge(radio, act(radio));
 }
 
 uwb::TimeoutUs AnchorDroneRole::act(uwb::Radio& radio) {
@@ -111,7 +87,7 @@ uwb::TimeoutUs AnchorDroneRole::act(uwb::Radio& radio) {
   const uint64_t cycle = us_to_ticks(uint64_t{config_.anchors} * config_.slot_us);
   const bool exchange_running = initiator_.busy() || node_.owner() != nullptr;
 
-  if (poll_pending_ && !exchange_running && uwb::diff40(next_poll_ticks_, now) <= kEarlyTicks) {
+  if (poll_pending_ && !exchange_running && uwb::diff40(next_poll_ticks_, now) <= kDueTicks) {
     if (leader() && announce_pending_) {
       // The broadcast takes AD0's slot this cycle.
       uint8_t payload[2];
@@ -144,8 +120,7 @@ uwb::TimeoutUs AnchorDroneRole::act(uwb::Radio& radio) {
     if (w > 0 && w < next) next = w;
   }
   if (next == INT64_MAX) return uwb::kNoTimeout;
-  const int64_t us = ticks_to_us(next);
-  return us < 1 ? 1u : static_cast<uwb::TimeoutUs>(us);
+  return timeout_until(uwb::add40(now, next), now);
 }
 
 }  // namespace landloc::swarm

@@ -10,6 +10,7 @@
 
 #include "core/uwb/messaging.hpp"
 #include "core/uwb/node.hpp"
+#include "core/swarm/role_clock.hpp"
 #include "core/uwb/ranging/twr_initiator.hpp"
 
 namespace landloc::swarm {
@@ -81,8 +82,7 @@ class AnchorDroneRole final : public uwb::EventHandler, public uwb::FrameMonitor
   bool synced_ = false;            // follower: has heard AD0 at least once
   bool heard_this_cycle_ = false;  // follower: AD0's poll of this cycle was heard
   bool timed_by_leader_ = false;   // follower: the pending poll was timed from a heard poll
-  uint64_t node_deadline_ticks_ = 0;
-  bool node_deadline_valid_ = false;
+  NodeTimer node_timer_;
   bool announce_pending_ = false;
 };
 
