@@ -7,5 +7,11 @@ target_link_libraries(landloc_bench_results PUBLIC nlohmann_json::nlohmann_json)
 add_executable(landloc_bench_uwb uwb_bench.cpp)
 target_link_libraries(landloc_bench_uwb PRIVATE landloc_sim landloc_bench_results)
 
+add_executable(landloc_bench_ekf ekf_bench.cpp)
+target_link_libraries(landloc_bench_ekf PRIVATE landloc_sim landloc_bench_results)
+
 # MCU instruction counts (qemu), owned by ports/cortex-m4.
 include(${PROJECT_SOURCE_DIR}/ports/cortex-m4/mcu_bench.cmake OPTIONAL)
+
+add_executable(landloc_bench_vehicle vehicle_bench.cpp)
+target_link_libraries(landloc_bench_vehicle PRIVATE landloc_sim landloc_bench_results)

@@ -12,6 +12,7 @@ add_library(landloc_sim STATIC
   uwb/foreign_transmitter.cpp
   uwb/uwb_device.cpp
   uwb/tdma_poller.cpp
+  drone.cpp
 )
 file(GLOB LANDLOC_SIM_AREAS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/*.cpp

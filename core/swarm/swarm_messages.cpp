@@ -27,9 +27,10 @@ uint8_t encode_md_count(uint8_t n, uint8_t* out) {
   return 2;
 }
 
-uint8_t encode_asl_start(uint8_t* out) {
+uint8_t encode_asl_start(uint8_t copy, uint8_t* out) {
   out[0] = static_cast<uint8_t>(SwarmMessage::AslStart);
-  return 1;
+  out[1] = copy;
+  return 2;
 }
 
 uint8_t encode_asl_report(uint8_t from, const AslPairReport* pairs, uint8_t count, uint8_t* out) {
@@ -66,7 +67,11 @@ bool decode_md_count(const uwb::Frame& f, uint8_t* n) {
   return true;
 }
 
-bool is_asl_start(const uwb::Frame& f) { return is_kind(f, SwarmMessage::AslStart) && f.payload_length == 1; }
+bool decode_asl_start(const uwb::Frame& f, uint8_t* copy) {
+  if (!is_kind(f, SwarmMessage::AslStart) || f.payload_length != 2) return false;
+  *copy = f.payload[1];
+  return true;
+}
 
 bool decode_asl_report(const uwb::Frame& f, uint8_t* from, AslPairReport* pairs, uint8_t* count) {
   if (!is_kind(f, SwarmMessage::AslReport) || f.payload_length < 3) return false;

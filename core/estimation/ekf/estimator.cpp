@@ -63,6 +63,7 @@ float Estimator::gate(Source s) const {
     case Source::Flow: return config_.flow_gate;
     case Source::Tof: return config_.tof_gate;
     case Source::Tdoa: return config_.tdoa_gate;
+    case Source::AtRest: return 0.0f;  // a fact, not a measurement: never gated
   }
   return 0.0f;
 }
@@ -87,6 +88,25 @@ FuseResult Estimator::add_flow(const FlowMeasurement& m, uint32_t t_us) {
   const FuseResult y = add_scalar(Source::Flow, flow_model(ekf_.state(), m, last_gyro_, 1), t_us);
   if (x == FuseResult::Fused || y == FuseResult::Fused) return FuseResult::Fused;
   return (x == FuseResult::Rejected || y == FuseResult::Rejected) ? FuseResult::Rejected : FuseResult::Invalid;
+}
+
+}  // namespace landloc::est
+
+namespace landloc::est {
+
+FuseResult Estimator::add_at_rest(uint32_t t_us, float std_mps) {
+  if (config_.predict_before_update) flush_imu();
+  FuseResult out = FuseResult::Invalid;
+  for (int axis = 0; axis < 3; ++axis) {
+    ScalarMeasurement m;
+    m.H(kVx + axis) = 1.0f;
+    m.observation = 0.0f;
+    m.predicted = ekf_.state().velocity[axis];
+    m.variance = std_mps * std_mps;
+    m.valid = true;
+    if (add_scalar(Source::AtRest, m, t_us) == FuseResult::Fused) out = FuseResult::Fused;
+  }
+  return out;
 }
 
 }  // namespace landloc::est

@@ -11,8 +11,8 @@
 
 namespace landloc::est {
 
-enum class Source : uint8_t { Range = 0, Flow, Tof, Tdoa };
-inline constexpr int kSourceCount = 4;
+enum class Source : uint8_t { Range = 0, Flow, Tof, Tdoa, AtRest };
+inline constexpr int kSourceCount = 5;
 
 struct EstimatorConfig {
   EkfNoise noise{};
@@ -45,6 +45,10 @@ class Estimator {
   // Two scalar updates (x, y); Fused when at least one was fused.
   FuseResult add_flow(const FlowMeasurement& m, uint32_t t_us);
   FuseResult add_tof(const TofMeasurement& m, uint32_t t_us);
+  // The drone stands on the floor with its motors off (no flow below 0.1 m, so nothing else holds
+  // the velocity): body velocity 0 with σ `std_mps` per axis. Without it a landed drone's estimate
+  // walks away on the IMU bias, and an anchor-drone would announce where it drifted to.
+  FuseResult add_at_rest(uint32_t t_us, float std_mps = 0.01f);
   // Any scalar model (the door for TDoA and later models), gated with that source's gate.
   FuseResult add_scalar(Source source, const ScalarMeasurement& m, uint32_t t_us);
 

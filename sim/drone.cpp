@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+#include "sim/drone.hpp"
+
+#include <cmath>
+
+namespace landloc::sim {
+namespace {
+constexpr uint64_t kBodyKey = 0xB0D1, kImuKey = 0x1A1A, kFlowKey = 0xF10A, kTofKey = 0x70F0;
+
+uint64_t every(double rate_hz, double physics_hz) {
+  const double n = std::round(physics_hz / rate_hz);
+  return n < 1.0 ? 1 : static_cast<uint64_t>(n);
+}
+}  // namespace
+
+Drone::Drone(EventQueue& queue, Medium* medium, const DroneConfig& config, uint64_t run_seed)
+    : queue_(queue),
+      config_(config),
+      body_(config.airframe, Rng::stream(run_seed, {kBodyKey, config.key}), config.start_position, config.start_yaw_rad),
+      controller_(config.airframe, config.gains),
+      commander_(config.start_position, config.start_yaw_rad),
+      imu_(config.imu, Rng::stream(run_seed, {kImuKey, config.key})),
+      flow_(config.flow, Rng::stream(run_seed, {kFlowKey, config.key})),
+      tof_(config.tof, Rng::stream(run_seed, {kTofKey, config.key})),
+      estimator_(config.estimator),
+      role_(config.mission, this) {
+  const Eigen::Vector3f p = config.start_position.cast<float>();
+  if (config.known_start) {
+    estimator_.reset_known(p, static_cast<float>(config.start_yaw_rad), 0.01f);
+  } else {
+    estimator_.reset_unknown_xy(Eigen::Vector3f(0.0f, 0.0f, p.z()), static_cast<float>(config.start_yaw_rad),
+                                static_cast<float>(config.unknown_start_xy_std_m));
+  }
+  if (config.uwb && medium != nullptr) {
+    UwbDeviceConfig u = *config.uwb;
+    u.position = config.start_position;
+    uwb_ = std::make_unique<UwbDevice>(queue, *medium, u, run_seed);
+    uwb_->on_result = [this](const uwb::RangeResult& r) { role_.on_range(r); };
+  }
+  period_ = from_seconds(1.0 / config.physics_rate_hz);
+  flow_every_ = every(config.flow.rate_hz, config.physics_rate_hz);
+  tof_every_ = every(config.tof.rate_hz, config.physics_rate_hz);
+  log_every_ = every(config.log_rate_hz, config.physics_rate_hz);
+}
+
+Drone::~Drone() { queue_.cancel(next_); }
+
+void Drone::start() {
+  if (uwb_) uwb_->start_listening();
+  next_ = queue_.schedule_in(period_, [this] { tick(); });
+}
+
+uint32_t Drone::now_us() const { return static_cast<uint32_t>(static_cast<uint64_t>(queue_.now() / 1'000'000)); }
+
+ControlState Drone::control_state() const {
+  ControlState s;
+  const est::NavState& x = estimator_.state();
+  s.position_m = x.position.cast<double>();
+  s.velocity_mps = estimator_.ekf().velocity_world().cast<double>();
+  s.attitude = x.attitude.cast<double>();
+  s.body_rates_rad_s = last_gyro_;  // the controller's rate loop runs on the gyro, as on the Crazyflie
+  return s;
+}
+
+void Drone::tick() {
+  const double dt = to_seconds(period_);
+  const uint32_t t_us = now_us();
+  const est::ImuSample imu = imu_.sample(body_);
+  last_gyro_ = Eigen::Vector3d(imu.gyro_rad_s[0], imu.gyro_rad_s[1], imu.gyro_rad_s[2]);
+  estimator_.add_imu(imu, t_us);
+  if (ticks_ % flow_every_ == 0) {
+    if (const auto f = flow_.measure(body_)) estimator_.add_flow(*f, t_us);
+  }
+  if (ticks_ % tof_every_ == 0) {
+    if (const auto m = tof_.measure(body_)) estimator_.add_tof(*m, t_us);
+  }
+  const Setpoint sp = commander_.setpoint(time_s());
+  // Motors off on the floor: the firmware knows it stands still (zero-velocity update, 10 Hz).
+  if (!sp.motors_on && ticks_ % 100 == 0) estimator_.add_at_rest(t_us);
+  MotorRpm rpm = {0, 0, 0, 0};
+  if (sp.motors_on) {
+    rpm = controller_.update(control_state(), sp, dt);
+  } else {
+    controller_.reset();
+  }
+  body_.step(rpm, dt);
+  if (uwb_) uwb_->set_position(body_.state().position_m);
+  if (ticks_ % log_every_ == 0) {
+    DroneSample s;
+    s.t_s = time_s();
+    s.truth = body_.state().position_m;
+    s.estimate = estimated_position();
+    s.setpoint = sp.position_m;
+    s.airborne = body_.contact() == GroundContact::Airborne;
+    log_.push_back(s);
+  }
+  ++ticks_;
+  next_ = queue_.schedule_in(period_, [this] { tick(); });
+}
+
+void Drone::on_anchor_range(const est::RangeMeasurement& m) { estimator_.add_range(m, now_us()); }
+
+}  // namespace landloc::sim

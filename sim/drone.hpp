@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+// One simulated Crazyflie: body, flight controller, commander, IMU, flow, ToF, core's estimator
+// and optionally a UWB device. The controller flies on what the estimator believes, never on the
+// truth: the loop closes through the EKF, as on the real drone.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/estimation/ekf/estimator.hpp"
+#include "core/swarm/mission_drone.hpp"
+#include "sim/event_queue.hpp"
+#include "sim/sensors/flow_sensor.hpp"
+#include "sim/sensors/imu.hpp"
+#include "sim/sensors/tof_sensor.hpp"
+#include "sim/uwb/uwb_device.hpp"
+#include "sim/vehicle/commander.hpp"
+#include "sim/vehicle/flight_controller.hpp"
+#include "sim/vehicle/quadrotor.hpp"
+
+namespace landloc::sim {
+
+struct DroneConfig {
+  uint32_t key = 0;  // stable identity for random streams
+  Eigen::Vector3d start_position = Eigen::Vector3d::Zero();
+  double start_yaw_rad = 0.0;
+  QuadrotorParams airframe{};
+  FlightControllerGains gains{};
+  ImuParams imu{};
+  FlowSensorParams flow{};
+  TofSensorParams tof{};
+  est::EstimatorConfig estimator{};
+  // How the estimator starts: at the known start position (σ 1 cm), or with unknown x, y (σ below).
+  bool known_start = true;
+  double unknown_start_xy_std_m = 3.0;
+  // The mission-drone role: which ids are anchors, and the σ the EKF assumes for a range — the
+  // channel's DS-TWR noise (0.060 m) and static link bias (σ 0.05 m) give 0.078 m; rounded up.
+  swarm::MissionDroneConfig mission{0, 6, 0.10f, 50.0f};
+  double physics_rate_hz = 1000.0;
+  double log_rate_hz = 100.0;
+  // A UWB device for this drone (nullopt: no radio).
+  std::optional<UwbDeviceConfig> uwb;
+};
+
+struct DroneSample {
+  double t_s = 0;
+  Eigen::Vector3d truth = Eigen::Vector3d::Zero();
+  Eigen::Vector3d estimate = Eigen::Vector3d::Zero();
+  Eigen::Vector3d setpoint = Eigen::Vector3d::Zero();
+  bool airborne = false;
+};
+
+class Drone final : public swarm::AnchorRangeSink {
+ public:
+  Drone(EventQueue& queue, Medium* medium, const DroneConfig& config, uint64_t run_seed);
+  Drone(const Drone&) = delete;
+  Drone& operator=(const Drone&) = delete;
+  ~Drone();
+
+  // Starts the physics/sensor/control loop at the queue's current time.
+  void start();
+
+  Commander& commander() { return commander_; }
+  const Quadrotor& body() const { return body_; }
+  const est::Estimator& estimator() const { return estimator_; }
+  est::Estimator& estimator() { return estimator_; }
+  UwbDevice* uwb() { return uwb_.get(); }
+  const std::vector<DroneSample>& log() const { return log_; }
+  double time_s() const { return to_seconds(queue_.now()); }
+  Eigen::Vector3d estimated_position() const { return estimator_.state().position.cast<double>(); }
+  // Ranges fused / rejected by the range gate (from the estimator's status).
+  const est::SourceStatus& range_status() const { return estimator_.status(est::Source::Range); }
+  uint32_t ranges_received() const { return role_.counters().ranges; }
+  const swarm::MissionDroneRole& mission_role() const { return role_; }
+  void on_anchor_range(const est::RangeMeasurement& m) override;
+
+ private:
+  void tick();
+  uint32_t now_us() const;
+  ControlState control_state() const;
+
+  EventQueue& queue_;
+  DroneConfig config_;
+  Quadrotor body_;
+  FlightController controller_;
+  Commander commander_;
+  Imu imu_;
+  FlowSensor flow_;
+  TofSensor tof_;
+  est::Estimator estimator_;
+  swarm::MissionDroneRole role_;
+  std::unique_ptr<UwbDevice> uwb_;
+  Eigen::Vector3d last_gyro_ = Eigen::Vector3d::Zero();
+  SimTime period_ = 0;
+  uint64_t ticks_ = 0;
+  uint64_t flow_every_ = 10, tof_every_ = 25, log_every_ = 10;
+  EventId next_ = kNoEvent;
+  std::vector<DroneSample> log_;
+};
+
+}  // namespace landloc::sim

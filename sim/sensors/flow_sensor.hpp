@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+// The Flow deck v2's PMW3901 optical-flow sensor at 100 Hz, producing est::FlowMeasurement in
+// the estimator's convention (measurements.hpp, REFERENCE.md §4):
+//   dpixel_x = (1 + s)·dt·Npix/θpix·(v_x·R22/z − ω_y),  dpixel_y = (1 + s)·dt·Npix/θpix·(v_y·R22/z + ω_x)
+// from the true body velocity v, the true height z above the floor, R22 = cos(tilt) and the
+// true body rates ω, with a per-drone scale error s (lens / height calibration), Gaussian pixel
+// noise and integer counts (the chip reports whole pixels and keeps the remainder).
+#pragma once
+
+#include <optional>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/estimation/ekf/measurements.hpp"
+#include "sim/random.hpp"
+#include "sim/vehicle/quadrotor.hpp"
+
+namespace landloc::sim {
+
+struct FlowSensorParams {
+  double rate_hz = 100.0;           // the Flow deck's flow rate; each reading covers 1/rate_hz
+  double npix = 35.0;               // REFERENCE.md §4
+  double theta_pix_rad = 0.71674;   // REFERENCE.md §4
+  // Units: the estimator's (measurements.hpp), i.e. the deck's raw PMW3901 counts × 0.1 (the
+  // Crazyflie's FLOW_RESOLUTION). The chip reports whole raw counts, so readings come in steps of
+  // 0.1 with the remainder carried to the next read (the chip accumulates motion between reads).
+  // Noise: 0.2 per reading, the 2 raw counts σ of the Crazyflie's flow model (REFERENCE.md §4) —
+  // the only figure at hand; the estimator is told the same σ.
+  double noise_px = 0.2;
+  bool integer_counts = true;       // quantise to whole raw counts (steps of count_step_px)
+  double count_step_px = 0.1;       // one raw count
+  double reported_std_px = 0.2;     // what the measurement tells the EKF: 2 raw counts × 0.1
+  double min_height_m = 0.1;        // no data below: out of focus (the EKF floors z at 0.1 m, §4)
+  double scale_error_sigma = 0.03;  // per-drone scale error drawn from N(0, σ) (assumed: a few %)
+  std::optional<double> scale_error;  // if set, used as is instead of being drawn
+  bool textured_floor = true;       // false: a texture-less floor, the chip reports no motion
+};
+
+class FlowSensor {
+ public:
+  FlowSensor(const FlowSensorParams& params, Rng rng);
+
+  // One reading over the last 1/rate_hz; nothing below min_height_m, over a texture-less floor,
+  // or when the camera does not face the floor (R22 ≤ 0).
+  std::optional<est::FlowMeasurement> measure(const Eigen::Vector3d& body_velocity_mps, double height_m,
+                                              const Eigen::Quaterniond& attitude,
+                                              const Eigen::Vector3d& body_rates_rad_s);
+  std::optional<est::FlowMeasurement> measure(const Quadrotor& q) {
+    return measure(q.body_velocity_mps(), q.height_above_floor_m(), q.state().attitude, q.state().body_rates_rad_s);
+  }
+
+  void set_textured_floor(bool textured) { params_.textured_floor = textured; }
+  double scale_error() const { return scale_error_; }
+  double period_s() const { return 1.0 / params_.rate_hz; }
+  const FlowSensorParams& params() const { return params_; }
+
+ private:
+  float count(double ideal_px, double& remainder_px);
+
+  FlowSensorParams params_;
+  Rng rng_;
+  double scale_error_;
+  double remainder_x_px_ = 0.0, remainder_y_px_ = 0.0;
+};
+
+}  // namespace landloc::sim

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+#include "sim/sensors/imu.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace landloc::sim {
+
+namespace {
+
+Eigen::Vector3d normal3(Rng& rng, double sigma) { return {rng.normal(0, sigma), rng.normal(0, sigma), rng.normal(0, sigma)}; }
+
+// What the ADC hands out: clipped to the range, rounded to the LSB.
+float digitize(double x, double lsb, double range) {
+  x = std::clamp(x, -range, range);
+  if (lsb > 0.0) x = std::round(x / lsb) * lsb;
+  return static_cast<float>(x);
+}
+
+}  // namespace
+
+Imu::Imu(const ImuParams& params, Rng rng) : params_(params), rng_(rng) {
+  gyro_bias_ = normal3(rng_, params_.gyro_bias_initial_rad_s);
+  accel_bias_ = normal3(rng_, params_.accel_bias_initial_mps2);
+}
+
+est::ImuSample Imu::sample(const Eigen::Vector3d& body_rates_rad_s, const Eigen::Vector3d& specific_force_body_mps2) {
+  const double sqrt_dt = std::sqrt(period_s());
+  gyro_bias_ += normal3(rng_, params_.gyro_bias_walk_rad_s_per_sqrt_s * sqrt_dt);
+  accel_bias_ += normal3(rng_, params_.accel_bias_walk_mps2_per_sqrt_s * sqrt_dt);
+  const Eigen::Vector3d gyro = body_rates_rad_s + gyro_bias_ + normal3(rng_, params_.gyro_noise_rad_s);
+  const Eigen::Vector3d accel = specific_force_body_mps2 + accel_bias_ + normal3(rng_, params_.accel_noise_mps2);
+  est::ImuSample out;
+  for (int i = 0; i < 3; ++i) {
+    out.gyro_rad_s[i] = digitize(gyro[i], params_.gyro_lsb_rad_s, params_.gyro_range_rad_s);
+    out.accel_mps2[i] = digitize(accel[i], params_.accel_lsb_mps2, params_.accel_range_mps2);
+  }
+  return out;
+}
+
+}  // namespace landloc::sim

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// Anchor self-localization over simulated radios: acquisition on the paper's schedule, reports to
+// AD0, MDS, coordinates broadcast; geometry and latency checked.
+#include "core/swarm/asl/asl_role.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "sim/uwb/uwb_testbed.hpp"
+
+namespace landloc::swarm {
+namespace {
+
+// Take-off points of the paper (REFERENCE §1), hovering at 0.5 m.
+const Eigen::Vector3d kHover[4] = {{-1, 0, 0.5}, {1, 0, 0.5}, {0, 1, 0.5}, {0, -1, 0.5}};
+
+struct AslRun {
+  explicit AslRun(const sim::ChannelParams& ch, uint64_t seed = 1) : bed(ch, seed) {
+    for (uint8_t i = 0; i < 4; ++i) {
+      sim::UwbDevice& d = bed.add(i, kHover[i], -15.0 + 9.0 * i);
+      AslConfig c;
+      c.index = i;
+      c.hover_height_m = 0.5f;
+      roles.push_back(std::make_unique<AslRole>(d.node(), d.initiator(), d.messenger(), c));
+      AslRole* role = roles.back().get();
+      d.set_handler(role);
+      d.on_result = [role](const uwb::RangeResult& r) { role->on_range(r); };
+      devs.push_back(&d);
+    }
+  }
+  void run(double seconds) {
+    for (int i = 3; i >= 0; --i) devs[i]->arm_timeout(roles[i]->begin(devs[i]->radio()));
+    bed.run_for(seconds);
+  }
+  // Truth in the ASL gauge: AD0 at the origin, AD1 on +x, AD2 at y > 0.
+  est::MdsCoordinates truth_in_gauge() const {
+    est::MdsCoordinates t = est::MdsCoordinates::Zero(4, 3);
+    for (int i = 0; i < 4; ++i) t.row(i) << static_cast<float>(kHover[i].x()), static_cast<float>(kHover[i].y()), 0.0f;
+    est::fix_gauge(t, 2);
+    return t;
+  }
+  sim::UwbTestbed bed;
+  std::vector<sim::UwbDevice*> devs;
+  std::vector<std::unique_ptr<AslRole>> roles;
+};
+
+double worst_error(const AslRun& r) {
+  const est::MdsCoordinates t = r.truth_in_gauge();
+  double worst = 0;
+  for (int i = 0; i < 4; ++i) {
+    const float* p = r.roles[i]->position();
+    worst = std::max(worst, static_cast<double>(std::hypot(p[0] - t(i, 0), p[1] - t(i, 1))));
+  }
+  return worst;
+}
+
+TEST(AslRole, IdealChannelRecoversTheHoverGeometryAndEveryAdLearnsItsPosition) {
+  AslRun r(sim::ideal_channel());
+  r.run(4.0);
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_TRUE(r.roles[i]->done()) << "AD" << i << " phase " << int(r.roles[i]->phase());
+    EXPECT_FLOAT_EQ(r.roles[i]->position()[2], 0.5f);
+  }
+  EXPECT_EQ(r.roles[0]->mds_status(), est::MdsStatus::Ok);
+  EXPECT_LT(worst_error(r), 0.005);  // DS-TWR tick quantisation only, averaged over 100
+  for (uint8_t j = 1; j < 4; ++j) EXPECT_EQ(r.roles[0]->pair_samples(j), 100);
+  // The frame of the paper: AD0 origin, AD1 on +x, AD2 at y > 0.
+  EXPECT_NEAR(r.roles[0]->position()[0], 0.0f, 1e-6f);
+  EXPECT_GT(r.roles[1]->position()[0], 1.9f);
+  EXPECT_GT(r.roles[2]->position()[1], 0.0f);
+}
+
+TEST(AslRole, DefaultChannelAndTheLatencySplit) {
+  AslRun r(sim::ChannelParams{}, 7);
+  r.run(4.0);
+  for (int i = 0; i < 4; ++i) ASSERT_TRUE(r.roles[i]->done()) << "AD" << i;
+  const double err = worst_error(r);
+  RecordProperty("worst_anchor_error_m", std::to_string(err));
+  // Static link biases (σ 5 cm) do not average out (REFERENCE §6).
+  EXPECT_LT(err, 0.20);
+  const AslTimings& t = r.roles[0]->timings();
+  RecordProperty("own_ranging_done_s", std::to_string(t.own_ranging_done_us * 1e-6));
+  RecordProperty("reports_complete_s", std::to_string(t.reports_complete_us * 1e-6));
+  // AD0: 3 pairs × 100 × 4 ms after the 15 ms start burst; everything after 6 pairs' worth.
+  EXPECT_NEAR(t.own_ranging_done_us * 1e-6, 1.215, 0.02);
+  EXPECT_GT(t.reports_complete_us * 1e-6, 2.4);
+  EXPECT_LT(t.reports_complete_us * 1e-6, 2.5);
+  EXPECT_LE(t.reports_complete_us, t.coordinates_sent_us);
+}
+
+}  // namespace
+}  // namespace landloc::swarm
