@@ -13,6 +13,7 @@ add_library(landloc_sim STATIC
   uwb/uwb_device.cpp
   uwb/tdma_poller.cpp
   drone.cpp
+  mission.cpp
 )
 file(GLOB LANDLOC_SIM_AREAS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/*.cpp

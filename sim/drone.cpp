@@ -18,13 +18,13 @@ Drone::Drone(EventQueue& queue, Medium* medium, const DroneConfig& config, uint6
       config_(config),
       body_(config.airframe, Rng::stream(run_seed, {kBodyKey, config.key}), config.start_position, config.start_yaw_rad),
       controller_(config.airframe, config.gains),
-      commander_(config.start_position, config.start_yaw_rad),
+      commander_(config.believed_start.value_or(config.start_position), config.start_yaw_rad),
       imu_(config.imu, Rng::stream(run_seed, {kImuKey, config.key})),
       flow_(config.flow, Rng::stream(run_seed, {kFlowKey, config.key})),
       tof_(config.tof, Rng::stream(run_seed, {kTofKey, config.key})),
       estimator_(config.estimator),
       role_(config.mission, this) {
-  const Eigen::Vector3f p = config.start_position.cast<float>();
+  const Eigen::Vector3f p = config.believed_start.value_or(config.start_position).cast<float>();
   if (config.known_start) {
     estimator_.reset_known(p, static_cast<float>(config.start_yaw_rad), 0.01f);
   } else {

@@ -24,8 +24,12 @@ namespace landloc::sim {
 
 struct DroneConfig {
   uint32_t key = 0;  // stable identity for random streams
-  Eigen::Vector3d start_position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d start_position = Eigen::Vector3d::Zero();  // where the drone really stands
   double start_yaw_rad = 0.0;
+  // Where its estimator (and so its commander) believes it starts, when that differs from the
+  // truth: e.g. the nominal take-off point of a hand-placed anchor-drone, or the origin of its
+  // own frame before self-localization.
+  std::optional<Eigen::Vector3d> believed_start;
   QuadrotorParams airframe{};
   FlightControllerGains gains{};
   ImuParams imu{};
@@ -75,6 +79,9 @@ class Drone final : public swarm::AnchorRangeSink {
   uint32_t ranges_received() const { return role_.counters().ranges; }
   const swarm::MissionDroneRole& mission_role() const { return role_; }
   void on_anchor_range(const est::RangeMeasurement& m) override;
+  // Where the UWB device's range results go by default (the mission-drone role); exposed so a
+  // caller that hooks the device can pass results on.
+  void handle_range(const uwb::RangeResult& r) { role_.on_range(r); }
 
  private:
   void tick();

@@ -196,6 +196,16 @@ void Commander::circle(double t_s, const CircleTrajectory& c) {
   seg.end_s = seg.circle.start_time_s + c.duration_s;
 }
 
+void Commander::hold_in_new_frame(double t_s, const Eigen::Vector3d& position_m, double yaw_rad) {
+  auto from = cut_if_flying(t_s);
+  if (!from) return;
+  from->position_m = position_m;  // the old-frame setpoint means nothing in the new frame
+  from->velocity_mps.setZero();
+  from->acceleration_mps2.setZero();
+  from->yaw_rad = yaw_rad;
+  append(Motion::GoTo, t_s, *from, position_m, yaw_rad, 0.5);
+}
+
 void Commander::land(double t_s, double duration_s) {
   const auto from = cut_if_flying(t_s);
   if (!from) return;

@@ -52,6 +52,9 @@ class Commander {
   void circle(double t_s, const CircleTrajectory& c);
   // Descends to the floor below the current setpoint; motors off once duration_s has passed.
   void land(double t_s, double duration_s);
+  // The estimator's frame changed under the drone (e.g. the anchor self-localization reset its
+  // position): from t on, hover at `position_m`, given in the new frame, instead of the plan.
+  void hold_in_new_frame(double t_s, const Eigen::Vector3d& position_m, double yaw_rad);
 
   Setpoint setpoint(double t_s) const;
   // The motion in force at t_s (Idle before the first one and after a finished landing), and

@@ -127,6 +127,13 @@ FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* statu
   return FuseResult::Fused;
 }
 
+void Ekf::inflate_position(float std_m) {
+  const float v = std_m * std_m;
+  for (int i = kPx; i <= kPz; ++i) {
+    if (P_(i, i) < v) P_(i, i) = v;
+  }
+}
+
 void Ekf::reset_attitude_error() {
   const Eigen::Vector3f d = x_.attitude_error;
   if (d.squaredNorm() < 1e-20f) return;

@@ -46,6 +46,8 @@ class Ekf {
   Eigen::Matrix3f rotation() const { return x_.attitude.toRotationMatrix(); }
   const EkfNoise& noise() const { return noise_; }
 
+  // Raise the position variance to at least std² on each axis (re-acquisition after a loss).
+  void inflate_position(float std_m);
   // For tests and offline tools: overwrite the state (the covariance stays).
   void set_state(const NavState& x) { x_ = x; }
 

@@ -74,7 +74,26 @@ FuseResult Estimator::add_scalar(Source source, const ScalarMeasurement& m, uint
 
 FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
   if (config_.predict_before_update) flush_imu();
-  return add_scalar(Source::Range, range_model(ekf_.state(), m), t_us);
+  ScalarMeasurement s = range_model(ekf_.state(), m);
+  if (s.valid) {
+    // ‖p − a‖ is far from linear over a position uncertainty comparable to the distance: its
+    // curvature error is ≈ σ²/(2d), added to the noise so an uncertain filter takes small steps
+    // (an unknown start otherwise overshoots into a wrong place and the gate locks it there).
+    const StateMatrix& P = ekf_.covariance();
+    const float curvature = (P(kPx, kPx) + P(kPy, kPy) + P(kPz, kPz)) / (2.0f * s.predicted);
+    s.variance += curvature * curvature;
+  }
+  const FuseResult r = add_scalar(Source::Range, s, t_us);
+  if (r == FuseResult::Rejected) {
+    if (++range_rejections_in_a_row_ >= config_.range_rejections_before_reset) {
+      ekf_.inflate_position(config_.reacquire_std_m);
+      range_rejections_in_a_row_ = 0;
+      ++position_resets_;
+    }
+  } else if (r == FuseResult::Fused) {
+    range_rejections_in_a_row_ = 0;
+  }
+  return r;
 }
 
 FuseResult Estimator::add_tof(const TofMeasurement& m, uint32_t t_us) {

@@ -29,6 +29,11 @@ struct EstimatorConfig {
   float flow_gate = 100.0f;
   float tof_gate = 100.0f;
   float tdoa_gate = 16.0f;
+  // After this many range rejections in a row the position is taken as lost: its variance is
+  // raised back to `reacquire_std_m` so the ranges can pull it back (PX4 ekf2 resets an aiding
+  // source whose innovations keep failing; a gated filter otherwise stays wrong for ever).
+  uint32_t range_rejections_before_reset = 40;
+  float reacquire_std_m = 2.0f;
 };
 
 class Estimator {
@@ -58,6 +63,7 @@ class Estimator {
   const SourceStatus& status(Source s) const { return status_[static_cast<int>(s)]; }
   const EstimatorConfig& config() const { return config_; }
   uint32_t predictions() const { return predictions_; }
+  uint32_t position_resets() const { return position_resets_; }
 
  private:
   float gate(Source s) const;
@@ -75,6 +81,8 @@ class Estimator {
   uint32_t last_imu_us_ = 0;
   bool clock_started_ = false;
   uint32_t predictions_ = 0;
+  uint32_t range_rejections_in_a_row_ = 0;
+  uint32_t position_resets_ = 0;
 };
 
 }  // namespace landloc::est

@@ -86,6 +86,20 @@ TEST(EkfFilter, TwoMetreRangeSpikeIsRejectedAndDoesNotMoveTheEstimate) {
   EXPECT_GT((f.state().position - truth).norm(), 0.02f);
 }
 
+TEST(EkfFilter, AFilterLockedOnAWrongPositionReacquiresAfterPersistentRejections) {
+  Estimator e;
+  const Eigen::Vector3f truth(0.5f, -0.5f, 1.0f);
+  e.reset_known({3.0f, 2.5f, 1.0f}, 0.0f, 0.02f);  // confidently wrong by 3.9 m
+  sim::Rng rng(8);
+  for (uint32_t k = 0; k < 4000; ++k) {
+    const uint32_t t = k * 1000;
+    e.add_imu(at_rest(), t);
+    if (k % 10 == 0) e.add_range(range_to(static_cast<int>(k / 10 % 6), truth, static_cast<float>(rng.normal(0, 0.05)), 0.05f), t);
+  }
+  EXPECT_GE(e.position_resets(), 1u);
+  EXPECT_LT((e.state().position - truth).norm(), 0.1f);
+}
+
 // NEES over a Monte Carlo run. Truth: a level drone on the paper's circle (r 1.5 m, 0.95 m/s, 0.8 m).
 // IMU noise white at 1 kHz with σ chosen so that its 10-sample mean has exactly the σ the filter
 // assumes; ranges to the 6 LPS anchors at 100 Hz with the σ the filter is given.
