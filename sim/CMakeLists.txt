@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
 add_library(landloc_sim STATIC
   random.cpp
   event_queue.cpp
@@ -14,10 +15,11 @@ add_library(landloc_sim STATIC
   uwb/tdma_poller.cpp
   drone.cpp
   mission.cpp
+  scenario.cpp
 )
 file(GLOB LANDLOC_SIM_AREAS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*.cpp)
 target_sources(landloc_sim PRIVATE ${LANDLOC_SIM_AREAS})
 target_include_directories(landloc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(landloc_sim PUBLIC landloc_core Eigen3::Eigen)
+target_link_libraries(landloc_sim PUBLIC landloc_core Eigen3::Eigen PRIVATE yaml-cpp)

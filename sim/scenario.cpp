@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: MIT
+#include "sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace landloc::sim {
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+  bool failed() const { return !error_.empty(); }
+  const std::string& error() const { return error_; }
+
+  void fail(const YAML::Node& node, const std::string& key, const std::string& what) {
+    if (failed()) return;
+    std::ostringstream s;
+    s << file_ << ":" << (node.Mark().line + 1) << ": " << key << ": " << what;
+    error_ = s.str();
+  }
+
+  // Every key of `map` must be one of `known`; `where` names the map in messages.
+  void only_keys(const YAML::Node& map, const std::string& where, const std::vector<std::string>& known) {
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      bool found = false;
+      for (const auto& n : known) found = found || n == k;
+      if (!found) {
+        std::string list;
+        for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+        fail(kv.first, where.empty() ? k : where + "." + k, "unknown key (known: " + list + ")");
+      }
+    }
+  }
+
+  void number(const YAML::Node& map, const std::string& where, const std::string& key, double lo, double hi, double* out) {
+    const YAML::Node v = map[key];
+    if (!v) return;
+    const std::string name = where.empty() ? key : where + "." + key;
+    double d = 0;
+    if (!v.IsScalar() || !YAML::convert<double>::decode(v, d) || !std::isfinite(d)) {
+      fail(v, name, "must be a number, got '" + (v.IsScalar() ? v.Scalar() : std::string("a ") + kind(v)) + "'");
+      return;
+    }
+    if (d < lo || d > hi) {
+      std::ostringstream s;
+      s << "must be within [" << lo << ", " << hi << "], got " << d;
+      fail(v, name, s.str());
+      return;
+    }
+    *out = d;
+  }
+
+  template <typename Int>
+  void integer(const YAML::Node& map, const std::string& where, const std::string& key, long long lo, long long hi, Int* out) {
+    const YAML::Node v = map[key];
+    if (!v) return;
+    const std::string name = where.empty() ? key : where + "." + key;
+    long long i = 0;
+    if (!v.IsScalar() || !YAML::convert<long long>::decode(v, i)) {
+      fail(v, name, "must be an integer, got '" + (v.IsScalar() ? v.Scalar() : std::string("a ") + kind(v)) + "'");
+      return;
+    }
+    if (i < lo || i > hi) {
+      fail(v, name, "must be within [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(i));
+      return;
+    }
+    *out = static_cast<Int>(i);
+  }
+
+  // A sub-map: absent is fine, anything but a map is an error.
+  bool section(const YAML::Node& root, const std::string& key, YAML::Node* out) {
+    const YAML::Node v = root[key];
+    if (!v) return false;
+    if (!v.IsMap()) {
+      fail(v, key, std::string("must be a map of keys, got a ") + kind(v));
+      return false;
+    }
+    *out = v;
+    return true;
+  }
+
+ private:
+  static const char* kind(const YAML::Node& v) {
+    if (v.IsSequence()) return "list";
+    if (v.IsMap()) return "map";
+    if (v.IsNull()) return "null";
+    return "scalar";
+  }
+  std::string file_;
+  std::string error_;
+};
+
+}  // namespace
+
+bool parse_system(const std::string& name, System* out) {
+  for (System s : {System::IdealLanding, System::AutomaticLanding, System::SelfLocalizing, System::Lps}) {
+    if (name == to_string(s)) {
+      *out = s;
+      return true;
+    }
+  }
+  return false;
+}
+
+ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& file_name) {
+  ScenarioResult r;
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    r.error = file_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg;
+    return r;
+  }
+  if (!root.IsMap()) {
+    r.error = file_name + ":1: the scenario must be a map of keys (system, mission_drones, …)";
+    return r;
+  }
+  Reader in(file_name);
+  MissionConfig& c = r.config;
+  in.only_keys(root, "", {"system", "mission_drones", "seed", "circle", "anchors", "tdma", "asl", "channel"});
+  const YAML::Node sys = root["system"];
+  if (!sys) {
+    in.fail(root, "system", "missing (ideal-landing, automatic-landing, self-localizing or lps)");
+  } else if (!sys.IsScalar() || !parse_system(sys.Scalar(), &c.system)) {
+    in.fail(sys, "system", "must be ideal-landing, automatic-landing, self-localizing or lps, got '" +
+                               (sys.IsScalar() ? sys.Scalar() : std::string("a non-scalar")) + "'");
+  }
+  in.integer(root, "", "mission_drones", 1, 16, &c.mission_drones);
+  in.integer(root, "", "seed", 0, std::numeric_limits<long long>::max(), &c.seed);
+  YAML::Node s;
+  if (in.section(root, "circle", &s)) {
+    in.only_keys(s, "circle", {"radius_m", "height_m", "mean_speed_mps", "duration_s"});
+    in.number(s, "circle", "radius_m", 0.3, 10.0, &c.circle_radius_m);
+    in.number(s, "circle", "height_m", 0.2, 3.0, &c.circle_height_m);
+    in.number(s, "circle", "mean_speed_mps", 0.05, 2.0, &c.circle_mean_speed_mps);
+    in.number(s, "circle", "duration_s", 5.0, 600.0, &c.circle_duration_s);
+  }
+  if (in.section(root, "anchors", &s)) {
+    in.only_keys(s, "anchors", {"placement_sigma_m", "cruise_height_m", "speed_mps"});
+    in.number(s, "anchors", "placement_sigma_m", 0.0, 1.0, &c.placement_sigma_m);
+    in.number(s, "anchors", "cruise_height_m", 0.2, 2.0, &c.ad_cruise_height_m);
+    in.number(s, "anchors", "speed_mps", 0.1, 2.0, &c.ad_speed_mps);
+  }
+  if (in.section(root, "tdma", &s)) {
+    in.only_keys(s, "tdma", {"slot_us"});
+    // A 3-way DS-TWR exchange lasts ≈ 2.1 ms (bench/results.json): a shorter slot collides.
+    in.integer(s, "tdma", "slot_us", 2200, 100000, &c.slot_us);
+  }
+  if (in.section(root, "asl", &s)) {
+    in.only_keys(s, "asl", {"measurements_per_pair"});
+    in.integer(s, "asl", "measurements_per_pair", 1, 1000, &c.asl_measurements_per_pair);
+  }
+  if (in.section(root, "channel", &s)) {
+    in.only_keys(s, "channel", {"rx_noise_sigma_m", "link_bias_mean_m", "link_bias_sigma_m", "nlos_probability",
+                                "nlos_excess_mean_m", "packet_loss"});
+    in.number(s, "channel", "rx_noise_sigma_m", 0.0, 5.0, &c.channel.rx_noise_sigma_m);
+    in.number(s, "channel", "link_bias_mean_m", -2.0, 2.0, &c.channel.link_bias_mean_m);
+    in.number(s, "channel", "link_bias_sigma_m", 0.0, 2.0, &c.channel.link_bias_sigma_m);
+    in.number(s, "channel", "nlos_probability", 0.0, 1.0, &c.channel.nlos_probability);
+    in.number(s, "channel", "nlos_excess_mean_m", 0.0, 10.0, &c.channel.nlos_excess_mean_m);
+    in.number(s, "channel", "packet_loss", 0.0, 0.99, &c.channel.packet_loss);
+  }
+  if (in.failed()) {
+    r.error = in.error();
+    return r;
+  }
+  r.ok = true;
+  return r;
+}
+
+ScenarioResult load_scenario(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) {
+    ScenarioResult r;
+    r.error = path + ": cannot open the scenario file";
+    return r;
+  }
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return parse_scenario(ss.str(), path);
+}
+
+}  // namespace landloc::sim

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// A scenario file (YAML) → a MissionConfig. Strict: an unknown key, a wrong type or an impossible
+// value is an error naming the key, its line, and what was expected; nothing is guessed.
+//
+//   system: automatic-landing      # ideal-landing | automatic-landing | self-localizing | lps
+//   mission_drones: 4              # 1..16
+//   seed: 1
+//   circle:   {radius_m: 1.5, height_m: 0.8, mean_speed_mps: 0.95, duration_s: 30}
+//   anchors:  {placement_sigma_m: 0.05, cruise_height_m: 0.5, speed_mps: 0.5}
+//   tdma:     {slot_us: 3000}
+//   asl:      {measurements_per_pair: 100}
+//   channel:  {rx_noise_sigma_m: 0.098, link_bias_mean_m: 0, link_bias_sigma_m: 0.05,
+//              nlos_probability: 0.002, nlos_excess_mean_m: 0.1, packet_loss: 0.01}
+#pragma once
+
+#include <string>
+
+#include "sim/mission.hpp"
+
+namespace landloc::sim {
+
+struct ScenarioResult {
+  bool ok = false;
+  std::string error;  // "<file>:<line>: <key>: <what is wrong>"
+  MissionConfig config;
+};
+
+ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& file_name = "scenario");
+ScenarioResult load_scenario(const std::string& path);
+bool parse_system(const std::string& name, System* out);
+
+}  // namespace landloc::sim

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+#include "sim/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace landloc::sim {
+namespace {
+
+TEST(Scenario, AFullScenarioParses) {
+  const ScenarioResult r = parse_scenario(R"(
+system: self-localizing
+mission_drones: 8
+seed: 42
+circle: {radius_m: 1.2, height_m: 1.0, mean_speed_mps: 0.5, duration_s: 20}
+anchors: {placement_sigma_m: 0.02, cruise_height_m: 0.6, speed_mps: 0.4}
+tdma: {slot_us: 3500}
+asl: {measurements_per_pair: 50}
+channel: {rx_noise_sigma_m: 0.05, link_bias_mean_m: 0.01, link_bias_sigma_m: 0.03, nlos_probability: 0.01,
+          nlos_excess_mean_m: 0.2, packet_loss: 0.05}
+)");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.config.system, System::SelfLocalizing);
+  EXPECT_EQ(r.config.mission_drones, 8);
+  EXPECT_EQ(r.config.seed, 42u);
+  EXPECT_DOUBLE_EQ(r.config.circle_radius_m, 1.2);
+  EXPECT_DOUBLE_EQ(r.config.ad_speed_mps, 0.4);
+  EXPECT_EQ(r.config.slot_us, 3500u);
+  EXPECT_EQ(r.config.asl_measurements_per_pair, 50);
+  EXPECT_DOUBLE_EQ(r.config.channel.packet_loss, 0.05);
+}
+
+TEST(Scenario, DefaultsFillWhatIsNotGiven) {
+  const ScenarioResult r = parse_scenario("system: lps\n");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.config.mission_drones, 4);
+  EXPECT_DOUBLE_EQ(r.config.circle_duration_s, 30.0);
+}
+
+struct BadCase {
+  const char* yaml;
+  const char* key;  // must be named in the error
+  int line;         // must be named in the error
+};
+
+class MalformedScenario : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(MalformedScenario, IsRejectedNamingTheKeyAndTheLine) {
+  const BadCase& c = GetParam();
+  const ScenarioResult r = parse_scenario(c.yaml, "s.yaml");
+  ASSERT_FALSE(r.ok) << c.yaml;
+  EXPECT_NE(r.error.find(c.key), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("s.yaml:" + std::to_string(c.line) + ":"), std::string::npos) << r.error;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, MalformedScenario,
+    ::testing::Values(
+        BadCase{"mission_drones: 4\n", "system", 1},                                      // missing system
+        BadCase{"system: perfect-landing\n", "system", 1},                                // unknown system
+        BadCase{"system: [lps]\n", "system", 1},                                          // wrong type
+        BadCase{"system: lps\nmision_drones: 4\n", "mision_drones", 2},                   // misspelt key
+        BadCase{"system: lps\nmission_drones: four\n", "mission_drones", 2},              // not a number
+        BadCase{"system: lps\nmission_drones: 0\n", "mission_drones", 2},                 // too few
+        BadCase{"system: lps\nmission_drones: 17\n", "mission_drones", 2},                // too many
+        BadCase{"system: lps\nmission_drones: 2.5\n", "mission_drones", 2},               // not an integer
+        BadCase{"system: lps\nseed: -3\n", "seed", 2},                                    // negative seed
+        BadCase{"system: lps\ncircle: 3\n", "circle", 2},                                 // section not a map
+        BadCase{"system: lps\ncircle:\n  radius: 1.5\n", "circle.radius", 3},             // unknown sub-key
+        BadCase{"system: lps\ncircle:\n  radius_m: -1\n", "circle.radius_m", 3},          // negative radius
+        BadCase{"system: lps\ncircle:\n  height_m: abc\n", "circle.height_m", 3},         // not a number
+        BadCase{"system: lps\ncircle:\n  duration_s: 2\n", "circle.duration_s", 3},       // too short
+        BadCase{"system: lps\ncircle:\n  mean_speed_mps: .nan\n", "circle.mean_speed_mps", 3},  // NaN
+        BadCase{"system: lps\nanchors:\n  speed_mps: 0\n", "anchors.speed_mps", 3},       // zero speed
+        BadCase{"system: lps\nanchors:\n  placement_sigma_m: 5\n", "anchors.placement_sigma_m", 3},
+        BadCase{"system: lps\ntdma:\n  slot_us: 1000\n", "tdma.slot_us", 3},              // slot shorter than an exchange
+        BadCase{"system: lps\nasl:\n  measurements_per_pair: 0\n", "asl.measurements_per_pair", 3},
+        BadCase{"system: lps\nchannel:\n  packet_loss: 1.5\n", "channel.packet_loss", 3},  // probability > 1
+        BadCase{"system: lps\nchannel:\n  nlos_probability: -0.1\n", "channel.nlos_probability", 3},
+        BadCase{"system: lps\nchannel:\n  noise: 0.1\n", "channel.noise", 3},             // unknown channel key
+        BadCase{"system: lps\nchannel: [1, 2]\n", "channel", 2},                          // list instead of map
+        BadCase{"- system: lps\n", "map", 1},                                             // not a map at all
+        BadCase{"system: lps\ncircle: {radius_m: 1.5\n", "YAML", 3}));  // broken YAML: where the parser stopped
+
+TEST(Scenario, AMissingFileIsNamed) {
+  const ScenarioResult r = load_scenario("/nonexistent/dir/x.yaml");
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("/nonexistent/dir/x.yaml"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace landloc::sim
