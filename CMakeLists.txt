@@ -25,6 +25,9 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(eval)
+add_subdirectory(io)
+add_subdirectory(apps/landloc)
 
 if(LANDLOC_BUILD_TESTS)
   enable_testing()

@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The main job, as far as it exists today: build, then run the benches, which write their figures
-# to bench/results.json and print them. The paper's flight experiments (`landloc reproduce`)
-# come with the swarm issue; this script will run them then.
+# The main job: the paper's experiments in simulation (`landloc reproduce`: 3 systems + the LPS
+# baseline × 4 and 8 mission-drones × 5 repetitions), its table beside the paper's numbers,
+# out/reproduce/results.json and the figures; then the benches, which write bench/results.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset default
 cmake --build --preset default -j"$(nproc)"
+build/default/apps/landloc/landloc reproduce --out out/reproduce
 build/default/bench/landloc_bench_uwb --out bench/results.json
+build/default/bench/landloc_bench_ekf --out bench/results.json
+build/default/bench/landloc_bench_vehicle --out bench/results.json
+bash ports/cortex-m4/mcu_bench.sh build/default bench/results.json

@@ -98,6 +98,10 @@ void Drone::tick() {
   next_ = queue_.schedule_in(period_, [this] { tick(); });
 }
 
-void Drone::on_anchor_range(const est::RangeMeasurement& m) { estimator_.add_range(m, now_us()); }
+void Drone::on_anchor_range(const est::RangeMeasurement& m) {
+  range_log_.push_back({time_s(), m.anchor_id, m.distance_m, Eigen::Vector3f(m.anchor_m[0], m.anchor_m[1], m.anchor_m[2]),
+                        body_.state().position_m});
+  estimator_.add_range(m, now_us());
+}
 
 }  // namespace landloc::sim

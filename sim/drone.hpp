@@ -56,6 +56,14 @@ struct DroneSample {
   bool airborne = false;
 };
 
+struct RangeSample {
+  double t_s = 0;
+  uint8_t anchor_id = 0;
+  float range_m = 0.0f;
+  Eigen::Vector3f anchor_m = Eigen::Vector3f::Zero();  // as announced in the poll
+  Eigen::Vector3d truth_m = Eigen::Vector3d::Zero();   // this drone's true position then
+};
+
 class Drone final : public swarm::AnchorRangeSink {
  public:
   Drone(EventQueue& queue, Medium* medium, const DroneConfig& config, uint64_t run_seed);
@@ -72,6 +80,7 @@ class Drone final : public swarm::AnchorRangeSink {
   est::Estimator& estimator() { return estimator_; }
   UwbDevice* uwb() { return uwb_.get(); }
   const std::vector<DroneSample>& log() const { return log_; }
+  const std::vector<RangeSample>& range_log() const { return range_log_; }
   double time_s() const { return to_seconds(queue_.now()); }
   Eigen::Vector3d estimated_position() const { return estimator_.state().position.cast<double>(); }
   // Ranges fused / rejected by the range gate (from the estimator's status).
@@ -105,6 +114,7 @@ class Drone final : public swarm::AnchorRangeSink {
   uint64_t flow_every_ = 10, tof_every_ = 25, log_every_ = 10;
   EventId next_ = kNoEvent;
   std::vector<DroneSample> log_;
+  std::vector<RangeSample> range_log_;
 };
 
 }  // namespace landloc::sim

@@ -242,6 +242,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
   q.run_until(from_seconds(t_circle + cfg.circle_duration_s + 3.5));
   for (int j = 0; j < n; ++j) {
     out.mds[j].log = mds[j]->log();
+    out.mds[j].range_log = mds[j]->range_log();
     out.mds[j].ranges = mds[j]->ranges_received();
   }
   out.sim_seconds = to_seconds(q.now());

@@ -48,6 +48,7 @@ struct AdOutcome {
 
 struct MdOutcome {
   std::vector<DroneSample> log;  // 100 Hz: truth, estimate, setpoint
+  std::vector<RangeSample> range_log;  // every range handed to the EKF
   std::vector<double> ranges_from_ad0_s;  // arrival times of AD0's ranges (round period)
   uint32_t ranges = 0;
   double uwb_power_w = 0.0;  // mean over the circle

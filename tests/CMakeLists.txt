@@ -29,9 +29,11 @@ file(GLOB LANDLOC_AREA_TESTS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/swarm/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/vehicle/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/sensors/*_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*_test.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/eval/*_test.cpp)
 target_sources(landloc_tests PRIVATE ${LANDLOC_AREA_TESTS})
-target_link_libraries(landloc_tests PRIVATE landloc_sim GTest::gtest GTest::gtest_main)
+target_link_libraries(landloc_tests PRIVATE landloc_sim landloc_io landloc_eval GTest::gtest GTest::gtest_main)
 target_compile_definitions(landloc_tests PRIVATE LANDLOC_SHARED_DATA="${LANDLOC_SHARED_DATA}")
 gtest_discover_tests(landloc_tests DISCOVERY_TIMEOUT 60)
 
@@ -43,3 +45,6 @@ set_tests_properties(core_cross_compiles_for_cortex_m4 PROPERTIES LABELS mcu SKI
 include(${PROJECT_SOURCE_DIR}/ports/cortex-m4/mcu_tests.cmake OPTIONAL)
 # The Crazyflie out-of-tree app, cross-compiled against the declared firmware API, owned by ports/crazyflie.
 include(${PROJECT_SOURCE_DIR}/ports/crazyflie/port_tests.cmake OPTIONAL)
+# Figure scripts (tools/), run with Debian's /usr/bin/python3; skipped (77) without matplotlib.
+add_test(NAME plot_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval/plot_scripts_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_scripts)
+set_tests_properties(plot_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

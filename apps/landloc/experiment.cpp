@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: MIT
+#include "apps/landloc/experiment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "eval/control_metrics.hpp"
+#include "eval/formation_metrics.hpp"
+#include "eval/landing_metrics.hpp"
+#include "eval/localization_metrics.hpp"
+#include "eval/onboard_metrics.hpp"
+#include "eval/statistics.hpp"
+#include "eval/trajectory.hpp"
+
+namespace landloc::app {
+namespace {
+
+eval::Trajectory to_trajectory(const sim::MdOutcome& md) {
+  eval::Trajectory t;
+  for (const auto& s : md.log) {
+    t.t_s.push_back(s.t_s);
+    t.truth_m.push_back(s.truth);
+    t.estimate_m.push_back(s.estimate);
+    t.setpoint_m.push_back(s.setpoint);
+  }
+  return t;
+}
+
+nlohmann::json stat(const std::vector<double>& v) {
+  const auto r = eval::mean_std(v);
+  if (!r) return nullptr;
+  return {{"mean", r->mean}, {"std", r->std}};
+}
+
+}  // namespace
+
+std::optional<RunMetrics> measure(const sim::MissionResult& r, std::string* error) {
+  if (!r.error.empty()) {
+    *error = r.error;
+    return std::nullopt;
+  }
+  RunMetrics m;
+  const eval::TimeWindow w{r.circle_from_s, r.circle_to_s};
+  std::vector<eval::Trajectory> trajectories;
+  double sq = 0, samples = 0, c = 0, shift = 0;
+  for (const auto& md : r.mds) {
+    trajectories.push_back(to_trajectory(md));
+    const auto l = eval::localization_rmse(trajectories.back(), w);
+    const auto cr = eval::control_rmse(trajectories.back(), w);
+    if (!l || !cr) {
+      *error = !l ? l.error() : cr.error();
+      return std::nullopt;
+    }
+    sq += l->rmse_3d_m * l->rmse_3d_m * static_cast<double>(l->samples);
+    samples += static_cast<double>(l->samples);
+    c += cr->rmse_3d_m / static_cast<double>(r.mds.size());
+    shift += cr->shift.norm_m / static_cast<double>(r.mds.size());
+  }
+  m.l_rmse_m = std::sqrt(sq / samples);
+  m.c_rmse_m = c;
+  m.shift_m = shift;
+  if (r.mds.size() >= 2) {
+    const auto f = eval::relative_distance_error(trajectories, w);
+    if (f) {
+      m.relative_distance_pct = f->mean_relative_error_pct;
+      m.relative_distance_m = f->mean_abs_error_m;
+    }
+  }
+  const auto period = eval::round_period_s(r.mds[0].ranges_from_ad0_s);
+  m.round_period_s = period ? *period : 0.0;
+  if (r.system == sim::System::AutomaticLanding || r.system == sim::System::SelfLocalizing) {
+    std::vector<eval::AnchorLanding> a;
+    for (const auto& ad : r.ads) a.push_back({ad.landed, ad.announced});
+    const auto le = eval::mean_landing_error_m(a);
+    if (le) m.landing_error_m = *le;
+  }
+  if (r.asl_ran) {
+    m.asl_latency_s = r.asl.coordinates_sent_us * 1e-6;
+    m.asl_ranging_s = r.asl.own_ranging_done_us * 1e-6;
+  }
+  double p = 0;
+  for (const auto& md : r.mds) p += md.uwb_power_w / static_cast<double>(r.mds.size());
+  m.md_power_w = p;
+  if (r.system != sim::System::Lps) {
+    double q = 0;
+    for (const auto& ad : r.ads) q += ad.uwb_power_w / static_cast<double>(r.ads.size());
+    m.ad_power_w = q;
+  }
+  return m;
+}
+
+nlohmann::json aggregate(sim::System system, int mission_drones, const std::vector<RunMetrics>& runs) {
+  std::vector<double> l, c, shift, rel, period, land, asl, mdp, adp;
+  for (const auto& r : runs) {
+    l.push_back(r.l_rmse_m);
+    c.push_back(r.c_rmse_m);
+    shift.push_back(r.shift_m);
+    rel.push_back(r.relative_distance_pct);
+    period.push_back(r.round_period_s);
+    mdp.push_back(r.md_power_w);
+    if (r.landing_error_m) land.push_back(*r.landing_error_m);
+    if (r.asl_latency_s) asl.push_back(*r.asl_latency_s);
+    if (r.ad_power_w) adp.push_back(*r.ad_power_w);
+  }
+  const auto mean = [](const std::vector<double>& v) -> nlohmann::json {
+    const auto r = eval::mean_std(v);
+    return r ? nlohmann::json(r->mean) : nlohmann::json(nullptr);
+  };
+  nlohmann::json row;
+  row["system"] = sim::to_string(system);
+  row["mission_drones"] = mission_drones;
+  row["repetitions"] = runs.size();
+  row["l_rmse_m"] = stat(l);
+  row["c_rmse_m"] = stat(c);
+  row["landing_error_m"] = land.empty() ? nlohmann::json(nullptr) : stat(land);
+  row["shift_m"] = stat(shift);
+  row["relative_distance_error"] = stat(rel);
+  row["round_period_s"] = mean(period);
+  row["asl_latency_s"] = asl.empty() ? nlohmann::json(nullptr) : mean(asl);
+  row["md_uwb_power_w"] = stat(mdp);
+  row["ad_uwb_power_w"] = adp.empty() ? nlohmann::json(nullptr) : stat(adp);
+  return row;
+}
+
+std::string trajectory_csv(const sim::MdOutcome& md) {
+  std::ostringstream s;
+  s.precision(6);
+  s << std::fixed << "t,truth_x,truth_y,truth_z,est_x,est_y,est_z,sp_x,sp_y,sp_z\n";
+  for (const auto& x : md.log) {
+    s << x.t_s << ',' << x.truth.x() << ',' << x.truth.y() << ',' << x.truth.z() << ',' << x.estimate.x() << ','
+      << x.estimate.y() << ',' << x.estimate.z() << ',' << x.setpoint.x() << ',' << x.setpoint.y() << ','
+      << x.setpoint.z() << '\n';
+  }
+  return s.str();
+}
+
+std::string ranges_csv(const sim::MissionResult& r) {
+  std::ostringstream s;
+  s.precision(6);
+  s << std::fixed << "t,md,anchor,range_m,anchor_x,anchor_y,anchor_z,md_truth_x,md_truth_y,md_truth_z\n";
+  for (size_t j = 0; j < r.mds.size(); ++j) {
+    for (const auto& x : r.mds[j].range_log) {
+      s << x.t_s << ',' << j << ',' << int(x.anchor_id) << ',' << x.range_m << ',' << x.anchor_m.x() << ','
+        << x.anchor_m.y() << ',' << x.anchor_m.z() << ',' << x.truth_m.x() << ',' << x.truth_m.y() << ','
+        << x.truth_m.z() << '\n';
+    }
+  }
+  return s.str();
+}
+
+nlohmann::json summary_json(const sim::MissionResult& r, const RunMetrics& m) {
+  nlohmann::json j;
+  j["system"] = sim::to_string(r.system);
+  j["mission_drones"] = r.mds.size();
+  j["evaluation_window_s"] = {r.circle_from_s, r.circle_to_s};
+  j["l_rmse_m"] = m.l_rmse_m;
+  j["c_rmse_m"] = m.c_rmse_m;
+  j["shift_m"] = m.shift_m;
+  j["relative_distance_error_pct"] = m.relative_distance_pct;
+  j["round_period_s"] = m.round_period_s;
+  j["landing_error_m"] = m.landing_error_m ? nlohmann::json(*m.landing_error_m) : nlohmann::json(nullptr);
+  j["asl_latency_s"] = m.asl_latency_s ? nlohmann::json(*m.asl_latency_s) : nlohmann::json(nullptr);
+  j["md_uwb_power_w"] = m.md_power_w;
+  j["ad_uwb_power_w"] = m.ad_power_w ? nlohmann::json(*m.ad_power_w) : nlohmann::json(nullptr);
+  nlohmann::json ads = nlohmann::json::array();
+  for (const auto& a : r.ads) {
+    ads.push_back({{"target", {a.target.x(), a.target.y(), a.target.z()}},
+                   {"landed", {a.landed.x(), a.landed.y(), a.landed.z()}},
+                   {"announced", {a.announced.x(), a.announced.y(), a.announced.z()}},
+                   {"uwb_power_w", a.uwb_power_w}});
+  }
+  j["anchors"] = ads;
+  nlohmann::json mds = nlohmann::json::array();
+  for (const auto& md : r.mds) mds.push_back({{"ranges", md.ranges}, {"uwb_power_w", md.uwb_power_w}});
+  j["mission_drones_detail"] = mds;
+  j["sim_seconds"] = r.sim_seconds;
+  return j;
+}
+
+}  // namespace landloc::app

@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: MIT
+// landloc: the paper's experiments in simulation.
+//   landloc run SCENARIO.yaml --out DIR      one mission: summary.json, md<j>.csv, ranges.csv
+//   landloc reproduce --out DIR              the paper's matrix, table, results.json, figures
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "apps/landloc/experiment.hpp"
+#include "apps/landloc/output_files.hpp"
+#include "sim/scenario.hpp"
+
+using namespace landloc;
+
+namespace {
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "landloc: %s\n", message.c_str());
+  return 2;
+}
+
+int run_command(const std::string& scenario_path, const std::string& out_dir) {
+  const sim::ScenarioResult s = sim::load_scenario(scenario_path);
+  if (!s.ok) return fail(s.error);  // nothing is written
+  const sim::MissionResult r = sim::run_mission(s.config);
+  std::string error;
+  const auto m = app::measure(r, &error);
+  if (!m) return fail("mission failed: " + error);
+  if (!app::make_directory(out_dir, &error)) return fail(error);
+  bool ok = app::write_file_atomically(out_dir + "/summary.json", app::summary_json(r, *m).dump(2) + "\n", &error);
+  for (size_t j = 0; ok && j < r.mds.size(); ++j) {
+    ok = app::write_file_atomically(out_dir + "/md" + std::to_string(j) + ".csv", app::trajectory_csv(r.mds[j]), &error);
+  }
+  ok = ok && app::write_file_atomically(out_dir + "/ranges.csv", app::ranges_csv(r), &error);
+  if (!ok) return fail(error);
+  std::printf("%s, %d MDs: l-RMSE %.3f m, c-RMSE %.3f m, round %.1f ms -> %s\n", sim::to_string(r.system),
+              static_cast<int>(r.mds.size()), m->l_rmse_m, m->c_rmse_m, m->round_period_s * 1e3, out_dir.c_str());
+  return 0;
+}
+
+struct PaperValue {
+  sim::System system;
+  int n;
+  double l_rmse_cm;
+};
+// REFERENCE.md §1 (paper Fig. 5A); LPS measured with 8 MDs only.
+constexpr PaperValue kPaper[] = {{sim::System::IdealLanding, 4, 15.3},     {sim::System::IdealLanding, 8, 19.7},
+                                 {sim::System::AutomaticLanding, 4, 20.0}, {sim::System::AutomaticLanding, 8, 24.2},
+                                 {sim::System::SelfLocalizing, 4, 27.8},   {sim::System::SelfLocalizing, 8, 36.4},
+                                 {sim::System::Lps, 8, 10.3}};
+
+const char* paper_cell(sim::System s, int n) {
+  static thread_local char buf[16];
+  for (const auto& p : kPaper) {
+    if (p.system == s && p.n == n) {
+      std::snprintf(buf, sizeof buf, "%.1f", p.l_rmse_cm);
+      return buf;
+    }
+  }
+  return "—";
+}
+
+int reproduce_command(const std::string& out_dir, int repetitions, double circle_s, int jobs, bool figures) {
+  if (repetitions < 1 || repetitions > 100) return fail("--repetitions must be within 1..100");
+  if (circle_s < 5 || circle_s > 600) return fail("--circle-s must be within 5..600");
+  const sim::System systems[] = {sim::System::IdealLanding, sim::System::AutomaticLanding, sim::System::SelfLocalizing,
+                                 sim::System::Lps};
+  const int counts[] = {4, 8};
+  struct Job {
+    sim::System system;
+    int n;
+    int rep;
+  };
+  std::vector<Job> work;
+  for (auto s : systems) {
+    for (int n : counts) {
+      for (int r = 0; r < repetitions; ++r) work.push_back({s, n, r});
+    }
+  }
+  std::vector<std::optional<app::RunMetrics>> metrics(work.size());
+  std::vector<std::string> errors(work.size());
+  std::atomic<size_t> next{0}, done{0};
+  std::mutex print;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<sim::MdOutcome> figure_md;  // Fig. 6A: an automatic-landing MD, first repetition
+  const auto worker = [&] {
+    for (size_t k = next++; k < work.size(); k = next++) {
+      sim::MissionConfig c;
+      c.system = work[k].system;
+      c.mission_drones = work[k].n;
+      c.seed = 1 + static_cast<uint64_t>(work[k].rep);  // the same seeds for every system
+      c.circle_duration_s = circle_s;
+      const sim::MissionResult r = sim::run_mission(c);
+      metrics[k] = app::measure(r, &errors[k]);
+      const size_t d = ++done;
+      std::lock_guard<std::mutex> lock(print);
+      if (work[k].system == sim::System::AutomaticLanding && work[k].n == 4 && work[k].rep == 0 && !r.mds.empty()) {
+        figure_md = r.mds[0];  // the circle only, as in the paper's Fig. 6A
+        std::erase_if(figure_md->log, [&](const sim::DroneSample& x) { return x.t_s < r.circle_from_s || x.t_s > r.circle_to_s; });
+      }
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "\r[%2zu/%zu] %-17s N=%d rep %d: %s   (%.0f s)", d, work.size(), sim::to_string(work[k].system),
+                   work[k].n, work[k].rep + 1,
+                   metrics[k] ? ("l-RMSE " + std::to_string(metrics[k]->l_rmse_m).substr(0, 5) + " m").c_str()
+                              : ("FAILED: " + errors[k]).c_str(),
+                   el);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 0; i < std::max(1, jobs); ++i) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  std::fprintf(stderr, "\n");
+
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf("\n%-18s %3s | %-16s %6s | %-14s | %-14s | %-12s | %-9s | %-8s\n", "system", "MDs", "l-RMSE (cm)", "paper",
+              "c-RMSE (cm)", "landing (cm)", "shift (cm)", "round(ms)", "MD UWB W");
+  size_t k = 0;
+  int failures = 0;
+  for (auto s : systems) {
+    for (int n : counts) {
+      std::vector<app::RunMetrics> runs;
+      for (int r = 0; r < repetitions; ++r, ++k) {
+        if (metrics[k]) {
+          runs.push_back(*metrics[k]);
+        } else {
+          ++failures;
+          std::fprintf(stderr, "%s N=%d rep %d failed: %s\n", sim::to_string(s), n, r + 1, errors[k].c_str());
+        }
+      }
+      if (runs.empty()) continue;
+      const nlohmann::json row = app::aggregate(s, n, runs);
+      rows.push_back(row);
+      const auto cm = [](const nlohmann::json& v) {
+        char b[32];
+        if (v.is_null()) return std::string("—");
+        std::snprintf(b, sizeof b, "%5.1f ± %4.1f", 100 * v["mean"].get<double>(), 100 * v["std"].get<double>());
+        return std::string(b);
+      };
+      std::printf("%-18s %3d | %-16s %6s | %-14s | %-14s | %-12s | %9.1f | %8.3f\n", sim::to_string(s), n,
+                  cm(row["l_rmse_m"]).c_str(), paper_cell(s, n), cm(row["c_rmse_m"]).c_str(),
+                  cm(row["landing_error_m"]).c_str(), cm(row["shift_m"]).c_str(),
+                  1e3 * row["round_period_s"].get<double>(), row["md_uwb_power_w"]["mean"].get<double>());
+    }
+  }
+  std::printf("paper: landing error automatic 24.2 cm, self-localizing 38.2 cm; c-RMSE 9.4–9.7 cm (4 MDs), 11–12.1 cm "
+              "(8 MDs); round 48 / 96 ms; MD UWB 342 mW (8 MDs); ASL 5.7 s\n");
+  std::string error;
+  if (!app::make_directory(out_dir, &error)) return fail(error);
+  const nlohmann::json results = {{"rows", rows}};
+  if (!app::write_file_atomically(out_dir + "/results.json", results.dump(2) + "\n", &error)) return fail(error);
+  if (figure_md &&
+      !app::write_file_atomically(out_dir + "/trajectory_automatic_md0.csv", app::trajectory_csv(*figure_md), &error)) {
+    return fail(error);
+  }
+  std::printf("wrote %s/results.json\n", out_dir.c_str());
+  if (figures) {
+    const std::string tools = std::string(LANDLOC_SOURCE_DIR) + "/tools";
+    const std::string cmd1 = "/usr/bin/python3 " + tools + "/plot_results.py " + out_dir + "/results.json " + out_dir;
+    const std::string cmd2 = "/usr/bin/python3 " + tools + "/plot_trajectory.py " + out_dir +
+                             "/trajectory_automatic_md0.csv " + out_dir + "/fig6a_trajectory.png";
+    if (std::system(cmd1.c_str()) != 0 || std::system(cmd2.c_str()) != 0) {
+      std::fprintf(stderr, "landloc: NOTICE: figures not drawn (needs /usr/bin/python3 with matplotlib: scripts/setup.sh)\n");
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"landloc: infrastructure-free UWB localization of a nano-drone swarm, in simulation"};
+  app.require_subcommand(1);
+  std::string scenario, out = "out";
+  auto* run = app.add_subcommand("run", "run one scenario (YAML) and write its outputs");
+  run->add_option("scenario", scenario, "scenario file (YAML)")->required();
+  run->add_option("--out", out, "output directory")->required();
+  int repetitions = 5, jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  double circle_s = 30.0;
+  bool no_figures = false;
+  auto* rep = app.add_subcommand("reproduce", "the paper's matrix: 3 systems + LPS, 4 and 8 MDs, repetitions");
+  rep->add_option("--out", out, "output directory")->required();
+  rep->add_option("--repetitions", repetitions, "repetitions per cell (paper: 5)");
+  rep->add_option("--circle-s", circle_s, "circle duration, s (paper: 30)");
+  rep->add_option("--jobs", jobs, "missions run in parallel");
+  rep->add_flag("--no-figures", no_figures, "skip the matplotlib figures");
+  CLI11_PARSE(app, argc, argv);
+  if (*run) return run_command(scenario, out);
+  return reproduce_command(out, repetitions, circle_s, jobs, !no_figures);
+}

@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: MIT
+# Metrics of the paper's §V (l-RMSE, shift vector, c-RMSE, landing error, formation, round period,
+# power) and statistics over repetitions; host C++20.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(landloc_eval STATIC
+  trajectory.cpp
+  statistics.cpp
+  localization_metrics.cpp
+  control_metrics.cpp
+  landing_metrics.cpp
+  formation_metrics.cpp
+  onboard_metrics.cpp
+)
+target_include_directories(landloc_eval PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(landloc_eval PUBLIC Eigen3::Eigen)

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+#include "eval/onboard_metrics.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace landloc::eval {
+
+Result<double> round_period_s(std::span<const double> arrival_times_s) {
+  if (arrival_times_s.size() < 2)
+    return Result<double>::failure("need at least two range arrivals");
+  for (std::size_t i = 0; i < arrival_times_s.size(); ++i) {
+    if (!std::isfinite(arrival_times_s[i])) {
+      return Result<double>::failure("non-finite arrival time at index " + std::to_string(i));
+    }
+    if (i > 0 && !(arrival_times_s[i] > arrival_times_s[i - 1])) {
+      return Result<double>::failure("arrival times not strictly increasing at index " +
+                                     std::to_string(i));
+    }
+  }
+  const double span_s = arrival_times_s.back() - arrival_times_s.front();
+  return Result<double>::success(span_s / static_cast<double>(arrival_times_s.size() - 1));
+}
+
+Result<double> mean_power_w(double energy_j, double duration_s) {
+  if (!std::isfinite(energy_j) || energy_j < 0.0) {
+    return Result<double>::failure("energy must be finite and non-negative");
+  }
+  if (!std::isfinite(duration_s) || duration_s <= 0.0) {
+    return Result<double>::failure("duration must be finite and positive");
+  }
+  return Result<double>::success(energy_j / duration_s);
+}
+
+}  // namespace landloc::eval

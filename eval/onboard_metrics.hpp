@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// Ranging round and UWB power (paper §V-C: a round every 48 ms / 96 ms with 4 / 8 MDs; MD 342 mW
+// average with 8 MDs, AD 150 mW while ranging; REFERENCE.md §1).
+#pragma once
+
+#include <span>
+
+#include "eval/result.hpp"
+
+namespace landloc::eval {
+
+// Round period of one (AD, MD) pair: the mean interval between its consecutive range arrivals,
+// (t_{n−1} − t_0) / (n − 1) for arrival times t_0 < … < t_{n−1} (s). A lost exchange lengthens the
+// interval it falls in, as it does the MD's update rate. Fails on fewer than two arrivals, a
+// non-finite time, or times not strictly increasing.
+Result<double> round_period_s(std::span<const double> arrival_times_s);
+
+// Mean power (W) = energy_j / duration_s. Fails unless energy is finite and >= 0 and the duration
+// finite and > 0.
+Result<double> mean_power_w(double energy_j, double duration_s);
+
+}  // namespace landloc::eval
