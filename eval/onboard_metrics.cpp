@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "eval/onboard_metrics.hpp"
 
+#include <algorithm>
+#include <vector>
+
 #include <cmath>
 #include <string>
 
@@ -18,8 +21,16 @@ Result<double> round_period_s(std::span<const double> arrival_times_s) {
                                      std::to_string(i));
     }
   }
-  const double span_s = arrival_times_s.back() - arrival_times_s.front();
-  return Result<double>::success(span_s / static_cast<double>(arrival_times_s.size() - 1));
+  // The median interval: a lost exchange makes one interval two rounds long, which is not a
+  // longer round (the mean interval would be 3 % too long at 1 % frame loss).
+  std::vector<double> dt;
+  dt.reserve(arrival_times_s.size() - 1);
+  for (std::size_t i = 1; i < arrival_times_s.size(); ++i) dt.push_back(arrival_times_s[i] - arrival_times_s[i - 1]);
+  const auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);
+  std::nth_element(dt.begin(), mid, dt.end());
+  double m = *mid;
+  if (dt.size() % 2 == 0) m = 0.5 * (m + *std::max_element(dt.begin(), mid));
+  return Result<double>::success(m);
 }
 
 Result<double> mean_power_w(double energy_j, double duration_s) {

@@ -9,10 +9,10 @@
 
 namespace landloc::eval {
 
-// Round period of one (AD, MD) pair: the mean interval between its consecutive range arrivals,
-// (t_{n−1} − t_0) / (n − 1) for arrival times t_0 < … < t_{n−1} (s). A lost exchange lengthens the
-// interval it falls in, as it does the MD's update rate. Fails on fewer than two arrivals, a
-// non-finite time, or times not strictly increasing.
+// Round period of one (AD, MD) pair: the median interval between its consecutive range
+// arrivals t_0 < … < t_{n−1} (s) — the schedule's period; a lost exchange doubles one interval
+// but is not a longer round. Fails on fewer than two arrivals, a non-finite time, or times not
+// strictly increasing.
 Result<double> round_period_s(std::span<const double> arrival_times_s);
 
 // Mean power (W) = energy_j / duration_s. Fails unless energy is finite and >= 0 and the duration

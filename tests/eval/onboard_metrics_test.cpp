@@ -9,16 +9,18 @@
 namespace landloc::eval {
 namespace {
 
-TEST(EvalOnboard, RoundPeriodIsTheMeanInterval) {
+TEST(EvalOnboard, RoundPeriodIsTheMedianInterval) {
   std::vector<double> arrivals;
   for (int i = 0; i < 100; ++i) arrivals.push_back(1.5 + 0.048 * i);  // 4 MDs: every 48 ms
   const auto p = round_period_s(arrivals);
   ASSERT_TRUE(p) << p.error();
   EXPECT_NEAR(*p, 0.048, 1e-12);
-  // One lost exchange: 100 arrivals spanning 100 rounds.
+  // A lost exchange leaves one double interval; the round is still 48 ms.
   arrivals.erase(arrivals.begin() + 50);
   arrivals.push_back(1.5 + 0.048 * 100);
-  EXPECT_NEAR(*round_period_s(arrivals), 0.048 * 100 / 99, 1e-12);
+  EXPECT_NEAR(*round_period_s(arrivals), 0.048, 1e-12);
+  // An even number of intervals: the mean of the two middle ones.
+  EXPECT_NEAR(*round_period_s(std::vector<double>{0.0, 0.040, 0.090}), 0.045, 1e-12);
   EXPECT_NEAR(*round_period_s(std::vector<double>{0.0, 0.096}), 0.096, 1e-15);
 }
 
