@@ -61,8 +61,12 @@ function(landloc_mcu_image target)
 endfunction()
 
 function(landloc_mcu_program name)
-  cmake_parse_arguments(P "" "GENERATOR;INPUT;HEADER" "SOURCES" ${ARGN})
+  cmake_parse_arguments(P "" "GENERATOR;INPUT;HEADER;GENERATOR_SOURCES" "SOURCES" ${ARGN})
   list(TRANSFORM P_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  set(gen_extra "")
+  if(P_GENERATOR_SOURCES)  # a landloc host library the generator needs, e.g. io (the log reader)
+    file(GLOB gen_extra ${LANDLOC_ROOT}/${P_GENERATOR_SOURCES}/*.cpp)
+  endif()
   if(P_GENERATOR)
     if(NOT EXISTS ${P_INPUT})
       message(STATUS "MCU program ${name} not built: ${P_INPUT} not found")
@@ -72,9 +76,9 @@ function(landloc_mcu_program name)
     get_filename_component(tool ${P_GENERATOR} NAME_WE)
     add_custom_command(OUTPUT ${gen_dir}/${tool}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
-      COMMAND ${LANDLOC_HOST_CXX} -std=c++17 -O2 -I${LANDLOC_ROOT} -o ${gen_dir}/${tool}
-              ${CMAKE_CURRENT_SOURCE_DIR}/${P_GENERATOR}
-      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${P_GENERATOR} VERBATIM)
+      COMMAND ${LANDLOC_HOST_CXX} -std=c++20 -O2 -I${LANDLOC_ROOT} -o ${gen_dir}/${tool}
+              ${CMAKE_CURRENT_SOURCE_DIR}/${P_GENERATOR} ${gen_extra}
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${P_GENERATOR} ${gen_extra} VERBATIM)
     add_custom_command(OUTPUT ${gen_dir}/${P_HEADER}
       COMMAND ${gen_dir}/${tool} ${P_INPUT} ${gen_dir}/${P_HEADER}
       DEPENDS ${gen_dir}/${tool} ${P_INPUT} VERBATIM)

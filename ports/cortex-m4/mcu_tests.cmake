@@ -18,7 +18,7 @@ target_link_libraries(landloc_mcu_host_runtime PUBLIC landloc_core)
 set_target_properties(landloc_mcu_host_runtime PROPERTIES CXX_STANDARD 17)
 
 function(landloc_mcu_program name)
-  cmake_parse_arguments(P "" "GENERATOR;INPUT;HEADER" "SOURCES" ${ARGN})
+  cmake_parse_arguments(P "" "GENERATOR;INPUT;HEADER;GENERATOR_SOURCES" "SOURCES" ${ARGN})
   set(test_args $<TARGET_FILE:landloc_mcu_compare>)
   set(host_exe landloc_mcu_${name}_host)
   if(P_GENERATOR AND NOT EXISTS ${P_INPUT})
@@ -33,6 +33,9 @@ function(landloc_mcu_program name)
       set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/mcu_generated/${name})
       add_executable(landloc_mcu_${name}_gen ${LANDLOC_MCU_DIR}/${P_GENERATOR})
       target_include_directories(landloc_mcu_${name}_gen PRIVATE ${PROJECT_SOURCE_DIR})
+      if(P_GENERATOR_SOURCES)
+        target_link_libraries(landloc_mcu_${name}_gen PRIVATE landloc_${P_GENERATOR_SOURCES})
+      endif()
       add_custom_command(OUTPUT ${gen_dir}/${P_HEADER}
         COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
         COMMAND landloc_mcu_${name}_gen ${P_INPUT} ${gen_dir}/${P_HEADER}

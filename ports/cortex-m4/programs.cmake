@@ -10,3 +10,6 @@ landloc_mcu_program(frame_codec SOURCES programs/frame_codec_check.cpp)
 landloc_mcu_program(ds_twr SOURCES programs/ds_twr_check.cpp
   GENERATOR programs/miluv_rows_gen.cpp INPUT ${LANDLOC_SHARED_DATA}/miluv/range_data.csv HEADER miluv_ds_twr_rows.hpp)
 landloc_mcu_program(mds SOURCES programs/mds_check.cpp)
+landloc_mcu_program(ekf_snippet SOURCES programs/ekf_snippet_check.cpp
+  GENERATOR programs/log00_snippet_gen.cpp GENERATOR_SOURCES io
+  INPUT ${LANDLOC_SHARED_DATA}/util/twr-static-0607-log00/log00 HEADER log00_snippet.hpp)
