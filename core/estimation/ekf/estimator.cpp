@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "core/estimation/ekf/estimator.hpp"
 
+#include <cmath>
+
 #include "core/estimation/ekf/mm_flow.hpp"
 #include "core/estimation/ekf/mm_range.hpp"
+#include "core/estimation/ekf/mm_tdoa.hpp"
 #include "core/estimation/ekf/mm_tof.hpp"
 
 namespace landloc::est {
@@ -94,6 +97,26 @@ FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
     range_rejections_in_a_row_ = 0;
   }
   return r;
+}
+
+FuseResult Estimator::add_tdoa(const TdoaMeasurement& m, uint32_t t_us) {
+  if (config_.predict_before_update) flush_imu();
+  ScalarMeasurement s = tdoa_model(ekf_.state(), m);
+  if (s.valid) {
+    const StateMatrix& P = ekf_.covariance();
+    const float S = s.H.dot((P * s.H.transpose()).transpose()) + s.variance;
+    const float y = s.observation - s.predicted;
+    const float k = config_.tdoa_huber_k;
+    // The gate judges the raw innovation (add_scalar rejects it as it is); only what passes
+    // is down-weighted.
+    const bool gated_out = config_.tdoa_gate > 0.0f && y * y > config_.tdoa_gate * S;
+    if (!gated_out && S > 0.0f && k > 0.0f && y * y > k * k * S) {
+      // Huber weight w = k·√S/|y| applied as R/w: the update then moves by k·√S·sign(y)·K-ish.
+      const float ratio = std::sqrt(y * y / S) / k;
+      s.variance = s.variance * ratio + (ratio - 1.0f) * (S - s.variance);
+    }
+  }
+  return add_scalar(Source::Tdoa, s, t_us);
 }
 
 FuseResult Estimator::add_tof(const TofMeasurement& m, uint32_t t_us) {

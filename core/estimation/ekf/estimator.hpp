@@ -29,6 +29,7 @@ struct EstimatorConfig {
   float flow_gate = 100.0f;
   float tof_gate = 100.0f;
   float tdoa_gate = 16.0f;
+  float tdoa_huber_k = 1.5f;
   // After this many range rejections in a row the position is taken as lost: its variance is
   // raised back to `reacquire_std_m` so the ranges can pull it back (PX4 ekf2 resets an aiding
   // source whose innovations keep failing; a gated filter otherwise stays wrong for ever).
@@ -54,7 +55,12 @@ class Estimator {
   // the velocity): body velocity 0 with σ `std_mps` per axis. Without it a landed drone's estimate
   // walks away on the IMU bias, and an anchor-drone would announce where it drifted to.
   FuseResult add_at_rest(uint32_t t_us, float std_mps = 0.01f);
-  // Any scalar model (the door for TDoA and later models), gated with that source's gate.
+  // TDoA (mm_tdoa), gated, then down-weighted like a Huber M-estimator: beyond `tdoa_huber_k`
+  // standard deviations of the innovation, the noise grows with the innovation, so the heavy
+  // tails of LPS TDoA (15–19 % of samples > 0.5 m off, data/README §7) pull the estimate
+  // linearly instead of quadratically, and the gate drops the gross values (0.7 % beyond 10 m).
+  FuseResult add_tdoa(const TdoaMeasurement& m, uint32_t t_us);
+  // Any scalar model (the door for later models), gated with that source's gate.
   FuseResult add_scalar(Source source, const ScalarMeasurement& m, uint32_t t_us);
 
   const Ekf& ekf() const { return ekf_; }

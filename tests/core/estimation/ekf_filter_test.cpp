@@ -100,6 +100,55 @@ TEST(EkfFilter, AFilterLockedOnAWrongPositionReacquiresAfterPersistentRejections
   EXPECT_LT((e.state().position - truth).norm(), 0.1f);
 }
 
+// TDoA with LPS-like heavy tails (data/README §7): a 0.2 m core, 15 % of samples ~1 m off and 1 %
+// tens of metres off. Gate + Huber weighting keep the estimate close; plain fusion does not.
+double tdoa_static_error(float huber_k, float gate) {
+  EstimatorConfig cfg;
+  cfg.tdoa_huber_k = huber_k;
+  cfg.tdoa_gate = gate;
+  Estimator e(cfg);
+  const Eigen::Vector3f truth(0.4f, -0.3f, 1.2f);
+  e.reset_known(truth + Eigen::Vector3f(0.3f, -0.2f, 0.1f), 0.0f, 0.3f);
+  sim::Rng rng(9);
+  double sq = 0;
+  int n = 0;
+  for (uint32_t k = 0; k < 10000; ++k) {
+    const uint32_t t = k * 1000;
+    e.add_imu(at_rest(), t);
+    if (k % 5 != 0) continue;
+    const int a = static_cast<int>(k / 5 % 6), b = (a + 1) % 6;
+    TdoaMeasurement m;
+    for (int i = 0; i < 3; ++i) {
+      m.anchor0_m[i] = kLps[a][i];
+      m.anchor1_m[i] = kLps[b][i];
+    }
+    const Eigen::Vector3f pa(kLps[a][0], kLps[a][1], kLps[a][2]), pb(kLps[b][0], kLps[b][1], kLps[b][2]);
+    double err = rng.normal(0, 0.2);
+    const double u = rng.uniform();
+    if (u < 0.15) err += (rng.uniform() < 0.5 ? -1 : 1) * rng.exponential(1.0);
+    if (u > 0.99) err += 30.0 * (rng.uniform() - 0.3);
+    m.distance_diff_m = (truth - pb).norm() - (truth - pa).norm() + static_cast<float>(err);
+    m.std_m = 0.15f;
+    e.add_tdoa(m, t);
+    if (k >= 5000) {
+      sq += (e.state().position - truth).squaredNorm();
+      ++n;
+    }
+  }
+  return std::sqrt(sq / n);  // RMS over the last 5 s
+}
+
+TEST(EkfFilter, TdoaGateAndHuberWeightingSurviveHeavyTails) {
+  const double robust = tdoa_static_error(1.5f, 16.0f);
+  const double gate_only = tdoa_static_error(0.0f, 16.0f);
+  const double plain = tdoa_static_error(0.0f, 0.0f);
+  RecordProperty("robust_m", std::to_string(robust));
+  RecordProperty("gate_only_m", std::to_string(gate_only));
+  RecordProperty("plain_m", std::to_string(plain));
+  EXPECT_LT(robust, 0.10);
+  EXPECT_LT(robust, plain);
+}
+
 // NEES over a Monte Carlo run. Truth: a level drone on the paper's circle (r 1.5 m, 0.95 m/s, 0.8 m).
 // IMU noise white at 1 kHz with σ chosen so that its 10-sample mean has exactly the σ the filter
 // assumes; ranges to the 6 LPS anchors at 100 Hz with the σ the filter is given.

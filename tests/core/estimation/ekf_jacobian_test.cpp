@@ -7,6 +7,7 @@
 
 #include "core/estimation/ekf/mm_flow.hpp"
 #include "core/estimation/ekf/mm_range.hpp"
+#include "core/estimation/ekf/mm_tdoa.hpp"
 #include "core/estimation/ekf/mm_tof.hpp"
 
 namespace landloc::est {
@@ -100,6 +101,31 @@ TEST(EkfModels, FlowMatchesTheCrazyflieFormulaWhenLevel) {
   EXPECT_NEAR(flow_model(x, f, gyro, 1).predicted, k * (-0.25f / 0.8f + 0.1f), 1e-5f);
   x.position.z() = 0.02f;  // floored at 0.1 m
   EXPECT_NEAR(flow_model(x, f, gyro, 0).predicted, k * (0.5f / 0.1f - 0.2f), 1e-4f);
+}
+
+}  // namespace
+}  // namespace landloc::est
+
+namespace landloc::est {
+namespace {
+
+TEST(EkfJacobian, Tdoa) {
+  TdoaMeasurement t;
+  t.anchor0_m[0] = -3.0f;
+  t.anchor0_m[1] = -4.0f;
+  t.anchor0_m[2] = 0.2f;
+  t.anchor1_m[0] = 4.1f;
+  t.anchor1_m[1] = -4.3f;
+  t.anchor1_m[2] = 3.2f;
+  expect_jacobian(sample_state(0.1f, 0.05f, 0.4f), [&](const NavState& x) { return tdoa_model(x, t); }, 2e-3f);
+}
+
+TEST(EkfModels, TdoaSignFollowsTheLogConvention) {
+  NavState x;
+  x.position = {1.0f, 0.0f, 0.0f};
+  TdoaMeasurement t;  // a0 at the origin (1 m away), a1 at (4, 0, 0) (3 m away)
+  t.anchor1_m[0] = 4.0f;
+  EXPECT_NEAR(tdoa_model(x, t).predicted, 3.0f - 1.0f, 1e-6f);
 }
 
 }  // namespace
