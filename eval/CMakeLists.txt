@@ -10,6 +10,7 @@ add_library(landloc_eval STATIC
   landing_metrics.cpp
   formation_metrics.cpp
   onboard_metrics.cpp
+  log_replay.cpp
 )
 target_include_directories(landloc_eval PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(landloc_eval PUBLIC Eigen3::Eigen)
+target_link_libraries(landloc_eval PUBLIC Eigen3::Eigen landloc_core landloc_io)

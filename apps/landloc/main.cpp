@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <cmath>
+#include <sstream>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +17,8 @@
 
 #include "apps/landloc/experiment.hpp"
 #include "apps/landloc/output_files.hpp"
+#include "eval/log_replay.hpp"
+#include "io/usd_log_reader.hpp"
 #include "sim/scenario.hpp"
 
 using namespace landloc;
@@ -42,6 +46,61 @@ int run_command(const std::string& scenario_path, const std::string& out_dir) {
   if (!ok) return fail(error);
   std::printf("%s, %d MDs: l-RMSE %.3f m, c-RMSE %.3f m, round %.1f ms -> %s\n", sim::to_string(r.system),
               static_cast<int>(r.mds.size()), m->l_rmse_m, m->c_rmse_m, m->round_period_s * 1e3, out_dir.c_str());
+  return 0;
+}
+
+int replay_command(const std::string& log_path, const std::string& anchors_path, const std::string& tag_offset,
+                   bool init_from_truth, const std::string& out_dir, bool figures) {
+  eval::ReplayConfig cfg;
+  std::string error;
+  if (!eval::load_anchors_csv(anchors_path, &cfg.anchors, &error)) return fail(error);
+  if (!tag_offset.empty()) {
+    double x = 0, y = 0, z = 0;
+    char tail = 0;
+    if (std::sscanf(tag_offset.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &tail) != 3 || !std::isfinite(x + y + z)) {
+      return fail("--tag-offset: expected x,y,z in metres, got '" + tag_offset + "'");
+    }
+    cfg.tag_offset_m = {x, y, z};
+  }
+  cfg.init_from_truth = init_from_truth;
+  const auto read = io::read_usd_log_file(log_path);
+  if (!read.ok()) return fail(log_path + ": " + read.error.message);
+  const eval::ReplayResult r = eval::replay_log(read.log, cfg);
+  if (!r.error.empty()) return fail(log_path + ": " + r.error);
+  nlohmann::json j;
+  j["log"] = log_path;
+  j["mode"] = r.mode;
+  j["init_from_truth"] = init_from_truth;
+  if (r.evaluated > 0) {
+    j["rmse_m"] = {{"3d", r.rmse_3d_m}, {"xy", r.rmse_xy_m}, {"z", r.rmse_z_m}};
+  } else {
+    j["rmse_m"] = nullptr;  // no estPose in the log: nothing to compare with
+  }
+  j["samples"] = r.evaluated;
+  const char* names[] = {"range", "flow", "tof", "tdoa", "at_rest"};
+  for (int s = 0; s < est::kSourceCount; ++s) {
+    j["rejected"][names[s]] = r.rejected[s];
+    j["fused"][names[s]] = r.fused[s];
+  }
+  std::ostringstream csv;
+  csv.precision(6);
+  csv << std::fixed << "t,truth_x,truth_y,truth_z,est_x,est_y,est_z,sp_x,sp_y,sp_z\n";
+  for (const auto& smp : r.samples) {
+    csv << smp.t_s << ',' << smp.truth.x() << ',' << smp.truth.y() << ',' << smp.truth.z() << ',' << smp.estimate.x()
+        << ',' << smp.estimate.y() << ',' << smp.estimate.z() << ",,,\n";
+  }
+  if (!app::make_directory(out_dir, &error) ||
+      !app::write_file_atomically(out_dir + "/summary.json", j.dump(2) + "\n", &error) ||
+      !app::write_file_atomically(out_dir + "/replay.csv", csv.str(), &error)) {
+    return fail(error);
+  }
+  std::printf("%s (%s): %zu samples, RMSE 3d %.3f m, xy %.3f m, z %.3f m -> %s\n", log_path.c_str(), r.mode.c_str(),
+              r.evaluated, r.rmse_3d_m, r.rmse_xy_m, r.rmse_z_m, out_dir.c_str());
+  if (figures) {
+    const std::string cmd = "/usr/bin/python3 " + std::string(LANDLOC_SOURCE_DIR) + "/tools/plot_trajectory.py " + out_dir +
+                            "/replay.csv " + out_dir + "/replay.png --title \"replay: estimate vs mocap\"";
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "landloc: NOTICE: figure not drawn (needs matplotlib)\n");
+  }
   return 0;
 }
 
@@ -190,7 +249,17 @@ int main(int argc, char** argv) {
   rep->add_option("--circle-s", circle_s, "circle duration, s (paper: 30)");
   rep->add_option("--jobs", jobs, "missions run in parallel");
   rep->add_flag("--no-figures", no_figures, "skip the matplotlib figures");
+  std::string log_path, anchors_path, tag_offset;
+  bool init_from_truth = false;
+  auto* replay = app.add_subcommand("replay", "run core's EKF offline over a Crazyflie uSD log");
+  replay->add_option("log", log_path, "uSD event log")->required();
+  replay->add_option("--anchors", anchors_path, "anchor positions, CSV id,x,y,z (m)")->required();
+  replay->add_option("--tag-offset", tag_offset, "tag antenna in the body frame, x,y,z (m)");
+  replay->add_flag("--init-from-truth", init_from_truth, "start the EKF at the first mocap pose");
+  replay->add_option("--out", out, "output directory")->required();
+  replay->add_flag("--no-figures", no_figures, "skip the figure");
   CLI11_PARSE(app, argc, argv);
   if (*run) return run_command(scenario, out);
+  if (*replay) return replay_command(log_path, anchors_path, tag_offset, init_from_truth, out, !no_figures);
   return reproduce_command(out, repetitions, circle_s, jobs, !no_figures);
 }

@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: MIT
+#include "eval/log_replay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace landloc::eval {
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kGravity = 9.81;  // the logged accelerometer is in g
+// The deck's raw PMW3901 counts are 10× the estimator's units (measurements.hpp).
+constexpr float kFlowScale = 0.1f;
+
+enum Kind : int { kGyro, kAccel, kFlow, kTof, kRange, kTdoa, kPose };
+
+struct Stream {
+  const io::EventLog* ev = nullptr;
+  Kind kind;
+  std::vector<const std::vector<double>*> cols;
+};
+
+const std::vector<double>* col(const io::EventLog* ev, const char* name) { return ev ? ev->column(name) : nullptr; }
+
+}  // namespace
+
+bool load_anchors_csv(const std::string& path, std::map<int, Eigen::Vector3d>* out, std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path + ": cannot open";
+    return false;
+  }
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line[0] == '#' || (n == 1 && line.rfind("id", 0) == 0)) continue;
+    int id = 0;
+    double x = 0, y = 0, z = 0;
+    char tail = 0;
+    if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf%c", &id, &x, &y, &z, &tail) != 4 || !std::isfinite(x + y + z)) {
+      *error = path + ":" + std::to_string(n) + ": expected id,x,y,z (metres), got '" + line + "'";
+      return false;
+    }
+    (*out)[id] = {x, y, z};
+  }
+  if (out->empty()) {
+    *error = path + ": no anchors";
+    return false;
+  }
+  return true;
+}
+
+ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
+  ReplayResult r;
+  const io::EventLog* gyro = log.find("estGyroscope");
+  const io::EventLog* acc = log.find("estAcceleration");
+  const io::EventLog* flow = log.find("estFlow");
+  const io::EventLog* tof = log.find("estTOF");
+  const io::EventLog* dist = log.find("estDistance");
+  const io::EventLog* tdoa = log.find("estTDOA");
+  const io::EventLog* pose = log.find("estPose");
+  if (!gyro || !acc || gyro->size() == 0 || acc->size() == 0) {
+    r.error = "the log has no estGyroscope/estAcceleration records";
+    return r;
+  }
+  const bool has_tdoa = tdoa && tdoa->size() > 0, has_twr = dist && dist->size() > 0;
+  if (!has_tdoa && !has_twr) {
+    r.error = "the log has neither estDistance (TWR) nor estTDOA records";
+    return r;
+  }
+  r.mode = has_tdoa ? "tdoa" : "twr";
+  std::vector<Stream> streams = {
+      {gyro, kGyro, {col(gyro, "gyro.x"), col(gyro, "gyro.y"), col(gyro, "gyro.z")}},
+      {acc, kAccel, {col(acc, "acc.x"), col(acc, "acc.y"), col(acc, "acc.z")}},
+  };
+  if (cfg.use_flow && flow) streams.push_back({flow, kFlow, {col(flow, "motion.deltaX"), col(flow, "motion.deltaY")}});
+  if (cfg.use_tof && tof) streams.push_back({tof, kTof, {col(tof, "range.zrange")}});
+  if (has_tdoa) {
+    streams.push_back({tdoa, kTdoa, {col(tdoa, "idA"), col(tdoa, "idB"), col(tdoa, "distanceDiff")}});
+  } else {
+    streams.push_back({dist, kRange, {col(dist, "id"), col(dist, "distance")}});
+  }
+  if (pose) {
+    streams.push_back({pose, kPose,
+                       {col(pose, "locSrv.x"), col(pose, "locSrv.y"), col(pose, "locSrv.z"), col(pose, "locSrv.qx"),
+                        col(pose, "locSrv.qy"), col(pose, "locSrv.qz"), col(pose, "locSrv.qw")}});
+  }
+  for (const auto& s : streams) {
+    for (const auto* c : s.cols) {
+      if (c == nullptr) {
+        r.error = "event " + s.ev->name() + " lacks a variable the replay needs";
+        return r;
+      }
+    }
+  }
+  // Every record in time order (stable: file order breaks ties).
+  struct Item {
+    uint64_t t;
+    int stream;
+    size_t index;
+  };
+  std::vector<Item> items;
+  for (int s = 0; s < static_cast<int>(streams.size()); ++s) {
+    const auto& ts = streams[s].ev->timestamps_us();
+    for (size_t i = 0; i < ts.size(); ++i) items.push_back({ts[i], s, i});
+  }
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.t < b.t; });
+  const uint64_t t0 = items.front().t;
+
+  r.had_truth = pose && pose->size() > 0;
+  bool airborne_seen = false;
+  if (r.had_truth) {
+    for (double z : *col(pose, "locSrv.z")) airborne_seen = airborne_seen || z > cfg.airborne_min_z_m;
+  }
+  est::Estimator e(cfg.estimator);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& [id, p] : cfg.anchors) centroid += p / static_cast<double>(cfg.anchors.size());
+  bool initialised = false;
+  if (!cfg.init_from_truth) {
+    e.reset_unknown_xy(Eigen::Vector3f(static_cast<float>(centroid.x()), static_cast<float>(centroid.y()), 0.0f), 0.0f,
+                       static_cast<float>(cfg.initial_xy_std_m));
+    initialised = true;
+  } else if (!r.had_truth) {
+    r.error = "--init-from-truth needs estPose records in the log";
+    return r;
+  }
+  est::ImuSample imu;
+  bool have_accel = false;
+  uint64_t last_flow_t = 0;
+  double tof_height_m = 0.0;
+  double sq = 0, sq_xy = 0, sq_z = 0;
+  for (const Item& it : items) {
+    const Stream& s = streams[it.stream];
+    const auto v = [&](int k) { return (*s.cols[k])[it.index]; };
+    const auto t_us = static_cast<uint32_t>(it.t - t0);
+    switch (s.kind) {
+      case kAccel:
+        for (int k = 0; k < 3; ++k) imu.accel_mps2[k] = static_cast<float>(v(k) * kGravity);
+        have_accel = true;
+        break;
+      case kGyro:
+        for (int k = 0; k < 3; ++k) imu.gyro_rad_s[k] = static_cast<float>(v(k) * kDegToRad);
+        if (have_accel && initialised) e.add_imu(imu, t_us);
+        break;
+      case kFlow: {
+        const uint64_t prev = last_flow_t;
+        last_flow_t = it.t;
+        if (!initialised || prev == 0 || it.t - prev > 100000) break;  // first sample or a gap: no interval
+        est::FlowMeasurement f;
+        f.dt_s = static_cast<float>(it.t - prev) * 1e-6f;
+        const float dx = static_cast<float>(v(cfg.flow_swap_axes ? 1 : 0));
+        const float dy = static_cast<float>(v(cfg.flow_swap_axes ? 0 : 1));
+        f.dpixel_x = cfg.flow_x_sign * kFlowScale * dx;
+        f.dpixel_y = cfg.flow_y_sign * kFlowScale * dy;
+        e.add_flow(f, t_us);
+        break;
+      }
+      case kTof: {
+        if (!initialised) break;
+        est::TofMeasurement m;
+        m.distance_m = static_cast<float>(v(0) * 1e-3);
+        tof_height_m = m.distance_m;
+        m.std_m = static_cast<float>(0.0025 * (1.0 + std::exp(2.92 * (m.distance_m - 2.5))));  // REFERENCE §4
+        e.add_tof(m, t_us);
+        break;
+      }
+      case kRange: {
+        const auto a = cfg.anchors.find(static_cast<int>(v(0)));
+        if (!initialised || a == cfg.anchors.end()) break;
+        est::RangeMeasurement m;
+        for (int k = 0; k < 3; ++k) m.anchor_m[k] = static_cast<float>(a->second[k]);
+        m.distance_m = static_cast<float>(v(1));
+        m.std_m = cfg.range_std_m;
+        m.anchor_id = static_cast<uint8_t>(a->first);
+        e.add_range(m, t_us);
+        break;
+      }
+      case kTdoa: {
+        const auto a0 = cfg.anchors.find(static_cast<int>(v(0)));
+        const auto a1 = cfg.anchors.find(static_cast<int>(v(1)));
+        if (!initialised || a0 == cfg.anchors.end() || a1 == cfg.anchors.end()) break;
+        if (tof_height_m < cfg.tdoa_min_height_m) break;
+        est::TdoaMeasurement m;
+        for (int k = 0; k < 3; ++k) {
+          m.anchor0_m[k] = static_cast<float>(a0->second[k]);
+          m.anchor1_m[k] = static_cast<float>(a1->second[k]);
+        }
+        m.distance_diff_m = static_cast<float>(v(2));
+        m.std_m = cfg.tdoa_std_m;
+        e.add_tdoa(m, t_us);
+        break;
+      }
+      case kPose: {
+        const Eigen::Vector3d p(v(0), v(1), v(2));
+        Eigen::Quaterniond q(v(6), v(3), v(4), v(5));
+        if (!(q.norm() > 0.5)) break;
+        q.normalize();
+        const Eigen::Vector3d tag = p + q * cfg.tag_offset_m;
+        if (!initialised) {  // --init-from-truth: the first pose gives position and yaw
+          const Eigen::Matrix3d R = q.toRotationMatrix();
+          e.reset_known(tag.cast<float>(), static_cast<float>(std::atan2(R(1, 0), R(0, 0))), 0.05f);
+          initialised = true;
+          break;
+        }
+        ReplaySample smp;
+        smp.t_s = static_cast<double>(it.t - t0) * 1e-6;
+        smp.estimate = e.state().position.cast<double>();
+        smp.truth = tag;
+        smp.evaluated = !airborne_seen || p.z() > cfg.airborne_min_z_m;
+        if (smp.evaluated) {
+          const Eigen::Vector3d d = smp.estimate - smp.truth;
+          sq += d.squaredNorm();
+          sq_xy += d.head<2>().squaredNorm();
+          sq_z += d.z() * d.z();
+          ++r.evaluated;
+        }
+        r.samples.push_back(smp);
+        break;
+      }
+    }
+  }
+  if (r.evaluated > 0) {
+    const double n = static_cast<double>(r.evaluated);
+    r.rmse_3d_m = std::sqrt(sq / n);
+    r.rmse_xy_m = std::sqrt(sq_xy / n);
+    r.rmse_z_m = std::sqrt(sq_z / n);
+  }
+  for (int s = 0; s < est::kSourceCount; ++s) {
+    r.fused[s] = e.status(static_cast<est::Source>(s)).fused_count;
+    r.rejected[s] = e.status(static_cast<est::Source>(s)).rejected_count;
+  }
+  return r;
+}
+
+}  // namespace landloc::eval

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// core's estimator run offline over a real Crazyflie uSD log: IMU, flow, ToF and either LPS TWR
+// distances or TDoA (whichever the log holds), initialised without ground truth unless asked;
+// the estimate compared with the log's mocap pose (estPose) at the tag antenna.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/estimation/ekf/estimator.hpp"
+#include "io/usd_log.hpp"
+
+namespace landloc::eval {
+
+struct ReplayConfig {
+  std::map<int, Eigen::Vector3d> anchors;  // id → position (m), e.g. from util/surveys/anchors_*.csv
+  // Tag antenna relative to the body origin, body frame (shared/data/README §2: UTIL's ESKF value).
+  Eigen::Vector3d tag_offset_m{-0.01245, 0.00127, 0.0908};
+  bool init_from_truth = false;
+  double initial_xy_std_m = 3.0;  // without truth: x, y unknown around the anchors' centroid
+  bool use_flow = true;
+  // How the logged motion.deltaX/Y map to the estimator's body axes (README "Replay": measured on
+  // 0425-traj13 against mocap). swap: body x from deltaY, body y from deltaX.
+  bool flow_swap_axes = true;
+  float flow_x_sign = -1.0f, flow_y_sign = -1.0f;
+  bool use_tof = true;
+  float range_std_m = 0.25f;  // REFERENCE §4 stock TWR σ
+  // TDoA σ: the logs' robust σ, 0.29 m (shared/data/README §7); the stock 0.15 m rejects far
+  // more of the heavy tail (measured on 0425-traj13: 1 166 vs 568 rejections, xy 0.168 vs 0.162 m).
+  float tdoa_std_m = 0.30f;
+  // No TDoA below this ToF height: on the ground the April logs' TDoA is unusable (robust σ 3–4 m,
+  // 56–67 % of samples > 1 m off, README §7) and would lock the filter into a wrong place.
+  double tdoa_min_height_m = 0.3;
+  double airborne_min_z_m = 0.3;  // evaluation: pose z above this (flights); all samples if never
+  // The Crazyflie's "flying" model (thrust axis only) is the default here: on these real IMUs the
+  // full-accelerometer model drifts (0425-traj13, truth init: xy 0.296 vs 0.168 m).
+  est::EstimatorConfig estimator = flying_model();
+  static est::EstimatorConfig flying_model() {
+    est::EstimatorConfig c;
+    c.thrust_axis_only = true;
+    return c;
+  }
+};
+
+struct ReplaySample {
+  double t_s = 0;
+  Eigen::Vector3d estimate = Eigen::Vector3d::Zero();  // tag antenna, as the EKF tracks it
+  Eigen::Vector3d truth = Eigen::Vector3d::Zero();     // mocap pose + R·tag offset
+  bool evaluated = false;
+};
+
+struct ReplayResult {
+  std::string error;   // empty on success
+  std::string mode;    // "twr" or "tdoa"
+  std::vector<ReplaySample> samples;
+  size_t evaluated = 0;
+  double rmse_3d_m = 0, rmse_xy_m = 0, rmse_z_m = 0;
+  uint32_t fused[est::kSourceCount] = {}, rejected[est::kSourceCount] = {};
+  bool had_truth = false;
+};
+
+ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& config);
+
+// `id,x,y,z` rows (a header line allowed); an error names the line.
+bool load_anchors_csv(const std::string& path, std::map<int, Eigen::Vector3d>* out, std::string* error);
+
+}  // namespace landloc::eval

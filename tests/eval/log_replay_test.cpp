@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+// core's estimator on the three real Crazyflie logs of shared/data (UTIL): bounds set from the
+// first honest measurement plus a margin (README "Replay" has the figures).
+#include "eval/log_replay.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "io/usd_log_reader.hpp"
+
+namespace landloc::eval {
+namespace {
+
+const std::string kUtil = std::string(LANDLOC_SHARED_DATA) + "/util";
+
+ReplayResult replay(const std::string& log, const std::string& survey, bool init_from_truth = false) {
+  const auto read = io::read_usd_log_file(kUtil + "/" + log);
+  EXPECT_TRUE(read.ok()) << read.error.message;
+  ReplayConfig cfg;
+  std::string error;
+  EXPECT_TRUE(load_anchors_csv(kUtil + "/surveys/" + survey, &cfg.anchors, &error)) << error;
+  cfg.init_from_truth = init_from_truth;
+  return replay_log(read.log, cfg);
+}
+
+TEST(EvalReplay, Tdoa3FlightWithoutGroundTruthInitialisation) {
+  const ReplayResult r = replay("tdoa3-flight-0425-traj13/0425-traj13", "anchors_0425.csv");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.mode, "tdoa");
+  RecordProperty("rmse_xy_m", std::to_string(r.rmse_xy_m));
+  RecordProperty("rmse_3d_m", std::to_string(r.rmse_3d_m));
+  EXPECT_GT(r.evaluated, 10000u);  // 42 s airborne, pose at ≈ 278 Hz
+  EXPECT_LT(r.rmse_xy_m, 0.25);   // measured 0.165 m (stock Crazyflie EKF ≈ 0.2 m)
+  EXPECT_LT(r.rmse_z_m, 0.20);    // measured 0.131 m
+  EXPECT_GT(r.rejected[static_cast<int>(est::Source::Tdoa)], 0u);  // the gross TDoA3 values
+}
+
+TEST(EvalReplay, Tdoa2Flight) {
+  const ReplayResult r = replay("tdoa2-flight-0425-traj1/0425-traj1", "anchors_0425.csv");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  RecordProperty("rmse_xy_m", std::to_string(r.rmse_xy_m));
+  EXPECT_LT(r.rmse_xy_m, 0.20);  // measured 0.131 m
+  EXPECT_LT(r.rmse_z_m, 0.20);
+}
+
+TEST(EvalReplay, StaticTwrLogHorizontalErrorIsReportedAndBounded) {
+  const ReplayResult r = replay("twr-static-0607-log00/log00", "anchors_0607.csv");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.mode, "twr");
+  RecordProperty("rmse_xy_m", std::to_string(r.rmse_xy_m));
+  // Never airborne: every pose sample is evaluated. The LPS ranges are 0.24–0.39 m short
+  // (data/README §7), which a range-to-point model cannot absorb: measured 0.178 m.
+  EXPECT_GT(r.evaluated, 10000u);
+  EXPECT_LT(r.rmse_xy_m, 0.30);
+  EXPECT_GT(r.fused[static_cast<int>(est::Source::Range)], 5000u);
+}
+
+TEST(EvalReplay, TruthInitialisationIsAnOption) {
+  const ReplayResult r = replay("tdoa2-flight-0425-traj1/0425-traj1", "anchors_0425.csv", true);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_LT(r.rmse_xy_m, 0.20);  // measured 0.120 m
+}
+
+TEST(EvalReplay, BadInputIsNamed) {
+  std::map<int, Eigen::Vector3d> anchors;
+  std::string error;
+  EXPECT_FALSE(load_anchors_csv("/nonexistent.csv", &anchors, &error));
+  EXPECT_NE(error.find("/nonexistent.csv"), std::string::npos);
+  io::UsdLog empty;
+  ReplayConfig cfg;
+  EXPECT_FALSE(replay_log(empty, cfg).error.empty());
+}
+
+}  // namespace
+}  // namespace landloc::eval
