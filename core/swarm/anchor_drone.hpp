@@ -47,7 +47,7 @@ class AnchorDroneRole final : public uwb::EventHandler, public uwb::FrameMonitor
   void stop(uwb::Radio& radio);
   bool running() const { return running_; }
 
-  // AD0 only: tell every AD the new number of mission-drones (a broadcast in AD0's next slot).
+  // AD0 only: tell every AD the changed number of mission-drones (a broadcast in AD0's next slot).
   void announce_mission_drones(uint8_t n);
   uint8_t mission_drones() const { return config_.mission_drones; }
 
