@@ -7,6 +7,9 @@ target_link_libraries(landloc_bench_results PUBLIC nlohmann_json::nlohmann_json)
 add_executable(landloc_bench_uwb uwb_bench.cpp)
 target_link_libraries(landloc_bench_uwb PRIVATE landloc_sim landloc_bench_results)
 
+add_executable(landloc_bench_replay replay_bench.cpp)
+target_link_libraries(landloc_bench_replay PRIVATE landloc_eval landloc_io landloc_bench_results)
+
 add_executable(landloc_bench_ekf ekf_bench.cpp)
 target_link_libraries(landloc_bench_ekf PRIVATE landloc_sim landloc_bench_results)
 

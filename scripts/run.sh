@@ -12,4 +12,5 @@ build/default/apps/landloc/landloc reproduce --out out/reproduce
 build/default/bench/landloc_bench_uwb --out bench/results.json
 build/default/bench/landloc_bench_ekf --out bench/results.json
 build/default/bench/landloc_bench_vehicle --out bench/results.json
+build/default/bench/landloc_bench_replay --data ../shared/data --out bench/results.json
 bash ports/cortex-m4/mcu_bench.sh build/default bench/results.json
