@@ -6,5 +6,7 @@ add_library(landloc_io STATIC
   usd_log.cpp
   usd_log_reader.cpp
   usd_log_writer.cpp
+  sim_usd_log.cpp
 )
 target_include_directories(landloc_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(landloc_io PUBLIC landloc_sim)  # sim_usd_log: simulated drones as uSD logs

@@ -68,11 +68,19 @@ void Drone::tick() {
   const est::ImuSample imu = imu_.sample(body_);
   last_gyro_ = Eigen::Vector3d(imu.gyro_rad_s[0], imu.gyro_rad_s[1], imu.gyro_rad_s[2]);
   estimator_.add_imu(imu, t_us);
+  const bool rec = config_.record_sensors;
+  if (rec) sensors_.imu.emplace_back(time_s(), imu);
   if (ticks_ % flow_every_ == 0) {
-    if (const auto f = flow_.measure(body_)) estimator_.add_flow(*f, t_us);
+    if (const auto f = flow_.measure(body_)) {
+      estimator_.add_flow(*f, t_us);
+      if (rec) sensors_.flow.emplace_back(time_s(), *f);
+    }
   }
   if (ticks_ % tof_every_ == 0) {
-    if (const auto m = tof_.measure(body_)) estimator_.add_tof(*m, t_us);
+    if (const auto m = tof_.measure(body_)) {
+      estimator_.add_tof(*m, t_us);
+      if (rec) sensors_.tof.emplace_back(time_s(), *m);
+    }
   }
   const Setpoint sp = commander_.setpoint(time_s());
   // Motors off on the floor: the firmware knows it stands still (zero-velocity update, 10 Hz).
@@ -93,6 +101,7 @@ void Drone::tick() {
     s.setpoint = sp.position_m;
     s.airborne = body_.contact() == GroundContact::Airborne;
     log_.push_back(s);
+    if (rec) sensors_.pose.push_back({s.t_s, body_.state().position_m, body_.state().attitude});
   }
   ++ticks_;
   next_ = queue_.schedule_in(period_, [this] { tick(); });

@@ -42,6 +42,7 @@ struct DroneConfig {
   // The mission-drone role: which ids are anchors, and the σ the EKF assumes for a range — the
   // channel's DS-TWR noise (0.060 m) and static link bias (σ 0.05 m) give 0.078 m; rounded up.
   swarm::MissionDroneConfig mission{0, 6, 0.10f, 50.0f};
+  bool record_sensors = false;
   double physics_rate_hz = 1000.0;
   double log_rate_hz = 100.0;
   // A UWB device for this drone (nullopt: no radio).
@@ -54,6 +55,20 @@ struct DroneSample {
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();
   Eigen::Vector3d setpoint = Eigen::Vector3d::Zero();
   bool airborne = false;
+};
+
+// What the drone's sensors produced, kept when DroneConfig::record_sensors is set (for writing
+// uSD logs that `landloc replay` and Crazyflie tools read like real ones).
+struct SensorRecord {
+  std::vector<std::pair<double, est::ImuSample>> imu;
+  std::vector<std::pair<double, est::FlowMeasurement>> flow;
+  std::vector<std::pair<double, est::TofMeasurement>> tof;
+  struct Pose {
+    double t_s;
+    Eigen::Vector3d position;
+    Eigen::Quaterniond attitude;
+  };
+  std::vector<Pose> pose;  // truth, at the log rate, as a mocap system would send it
 };
 
 struct RangeSample {
@@ -81,6 +96,7 @@ class Drone final : public swarm::AnchorRangeSink {
   UwbDevice* uwb() { return uwb_.get(); }
   const std::vector<DroneSample>& log() const { return log_; }
   const std::vector<RangeSample>& range_log() const { return range_log_; }
+  const SensorRecord& sensor_record() const { return sensors_; }
   double time_s() const { return to_seconds(queue_.now()); }
   Eigen::Vector3d estimated_position() const { return estimator_.state().position.cast<double>(); }
   // Ranges fused / rejected by the range gate (from the estimator's status).
@@ -115,6 +131,7 @@ class Drone final : public swarm::AnchorRangeSink {
   EventId next_ = kNoEvent;
   std::vector<DroneSample> log_;
   std::vector<RangeSample> range_log_;
+  SensorRecord sensors_;
 };
 
 }  // namespace landloc::sim

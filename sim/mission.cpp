@@ -199,6 +199,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     c.unknown_start_xy_std_m = 2.0;
     c.believed_start = Eigen::Vector3d::Zero();
     c.mission.anchors = static_cast<uint8_t>(m);
+    c.record_sensors = cfg.record_md_sensors;
     UwbDeviceConfig u;
     u.id = static_cast<uint8_t>(kFirstMdId + j);
     u.radio.crystal_ppm = rng.uniform(-kCrystalPpm, kCrystalPpm);
@@ -243,6 +244,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
   for (int j = 0; j < n; ++j) {
     out.mds[j].log = mds[j]->log();
     out.mds[j].range_log = mds[j]->range_log();
+    out.mds[j].sensors = mds[j]->sensor_record();
     out.mds[j].ranges = mds[j]->ranges_received();
   }
   out.sim_seconds = to_seconds(q.now());

@@ -37,6 +37,7 @@ struct MissionConfig {
   double circle_duration_s = 30.0;
   uint32_t slot_us = 3000;               // paper §IV
   uint16_t asl_measurements_per_pair = 100;  // n_meas, paper §IV-C
+  bool record_md_sensors = false;  // keep each MD's sensor streams (for --usd-logs)
 };
 
 struct AdOutcome {
@@ -49,6 +50,7 @@ struct AdOutcome {
 struct MdOutcome {
   std::vector<DroneSample> log;  // 100 Hz: truth, estimate, setpoint
   std::vector<RangeSample> range_log;  // every range handed to the EKF
+  SensorRecord sensors;                // when MissionConfig::record_md_sensors
   std::vector<double> ranges_from_ad0_s;  // arrival times of AD0's ranges (round period)
   uint32_t ranges = 0;
   double uwb_power_w = 0.0;  // mean over the circle

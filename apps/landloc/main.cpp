@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <map>
 #include <cmath>
 #include <sstream>
 #include <chrono>
@@ -18,7 +19,9 @@
 #include "apps/landloc/experiment.hpp"
 #include "apps/landloc/output_files.hpp"
 #include "eval/log_replay.hpp"
+#include "io/sim_usd_log.hpp"
 #include "io/usd_log_reader.hpp"
+#include "io/usd_log_writer.hpp"
 #include "sim/scenario.hpp"
 
 using namespace landloc;
@@ -30,10 +33,12 @@ int fail(const std::string& message) {
   return 2;
 }
 
-int run_command(const std::string& scenario_path, const std::string& out_dir) {
+int run_command(const std::string& scenario_path, const std::string& out_dir, bool usd_logs) {
   const sim::ScenarioResult s = sim::load_scenario(scenario_path);
   if (!s.ok) return fail(s.error);  // nothing is written
-  const sim::MissionResult r = sim::run_mission(s.config);
+  sim::MissionConfig config = s.config;
+  config.record_md_sensors = usd_logs;
+  const sim::MissionResult r = sim::run_mission(config);
   std::string error;
   const auto m = app::measure(r, &error);
   if (!m) return fail("mission failed: " + error);
@@ -44,6 +49,20 @@ int run_command(const std::string& scenario_path, const std::string& out_dir) {
   }
   ok = ok && app::write_file_atomically(out_dir + "/ranges.csv", app::ranges_csv(r), &error);
   if (!ok) return fail(error);
+  for (size_t j = 0; usd_logs && j < r.mds.size(); ++j) {
+    // The MD's sensors as a Crazyflie uSD log; its anchors (as announced over the air) beside it.
+    const std::string base = out_dir + "/md" + std::to_string(j);
+    if (const io::Error e = io::write_usd_log_file(io::usd_log_of(r.mds[j].sensors, r.mds[j].range_log), base + ".usdlog")) {
+      return fail(base + ".usdlog: " + e.message);
+    }
+    std::map<int, Eigen::Vector3f> anchors;
+    for (const auto& x : r.mds[j].range_log) anchors[x.anchor_id] = x.anchor_m;
+    std::ostringstream csv;
+    csv.precision(9);
+    csv << "id,x,y,z\n";
+    for (const auto& [id, p] : anchors) csv << id << ',' << p.x() << ',' << p.y() << ',' << p.z() << '\n';
+    if (!app::write_file_atomically(base + "_anchors.csv", csv.str(), &error)) return fail(error);
+  }
   std::printf("%s, %d MDs: l-RMSE %.3f m, c-RMSE %.3f m, round %.1f ms -> %s\n", sim::to_string(r.system),
               static_cast<int>(r.mds.size()), m->l_rmse_m, m->c_rmse_m, m->round_period_s * 1e3, out_dir.c_str());
   return 0;
@@ -240,6 +259,8 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run one scenario (YAML) and write its outputs");
   run->add_option("scenario", scenario, "scenario file (YAML)")->required();
   run->add_option("--out", out, "output directory")->required();
+  bool usd_logs = false;
+  run->add_flag("--usd-logs", usd_logs, "also write each MD's sensor streams as a Crazyflie uSD log");
   int repetitions = 5, jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   double circle_s = 30.0;
   bool no_figures = false;
@@ -259,7 +280,7 @@ int main(int argc, char** argv) {
   replay->add_option("--out", out, "output directory")->required();
   replay->add_flag("--no-figures", no_figures, "skip the figure");
   CLI11_PARSE(app, argc, argv);
-  if (*run) return run_command(scenario, out);
+  if (*run) return run_command(scenario, out, usd_logs);
   if (*replay) return replay_command(log_path, anchors_path, tag_offset, init_from_truth, out, !no_figures);
   return reproduce_command(out, repetitions, circle_s, jobs, !no_figures);
 }
