@@ -6,7 +6,10 @@ add_library(landloc_io STATIC
   usd_log.cpp
   usd_log_reader.cpp
   usd_log_writer.cpp
-  sim_usd_log.cpp
 )
 target_include_directories(landloc_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(landloc_io PUBLIC landloc_sim)  # sim_usd_log: simulated drones as uSD logs
+
+# Simulated drones as uSD logs: the one part of io/ that needs sim/ (kept apart so the log reader
+# stays free of it, e.g. for the MCU build's generators).
+add_library(landloc_io_sim STATIC sim_log/sim_usd_log.cpp)
+target_link_libraries(landloc_io_sim PUBLIC landloc_io landloc_sim)

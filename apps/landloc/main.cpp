@@ -19,7 +19,7 @@
 #include "apps/landloc/experiment.hpp"
 #include "apps/landloc/output_files.hpp"
 #include "eval/log_replay.hpp"
-#include "io/sim_usd_log.hpp"
+#include "io/sim_log/sim_usd_log.hpp"
 #include "io/usd_log_reader.hpp"
 #include "io/usd_log_writer.hpp"
 #include "sim/scenario.hpp"

@@ -7,7 +7,7 @@
 #include <map>
 
 #include "eval/log_replay.hpp"
-#include "io/sim_usd_log.hpp"
+#include "io/sim_log/sim_usd_log.hpp"
 #include "io/usd_log_reader.hpp"
 #include "io/usd_log_writer.hpp"
 #include "sim/mission.hpp"

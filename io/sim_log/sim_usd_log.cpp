@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "io/sim_usd_log.hpp"
+#include "io/sim_log/sim_usd_log.hpp"
 
 #include <algorithm>
 #include <cmath>
