@@ -14,6 +14,7 @@
 #include "core/estimation/ekf/mm_range.hpp"
 #include "core/estimation/ekf/mm_tof.hpp"
 #include "sim/drone.hpp"
+#include "sim/paper_layout.hpp"
 #include "sim/uwb/tdma_poller.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
 
@@ -97,7 +98,7 @@ int main(int argc, char** argv) {
 
   // One drone, the paper's circle, 6 LPS anchors (TDMA 3 ms slots), 37 s simulated.
   sim::UwbTestbed bed(sim::ChannelParams{}, 3);
-  const Eigen::Vector3d lps[6] = {{-2, 2, 2.13}, {2, -2, 2.13}, {2, 0, 2.13}, {2, 2, 0.17}, {-2, -2, 0.17}, {-2, 0, 0.17}};
+  const auto& lps = sim::kLpsAnchors;
   std::vector<sim::PollingAnchor> anchors;
   for (uint8_t i = 0; i < 6; ++i) anchors.push_back({&bed.add(i, lps[i], 2.0 * i - 5.0), lps[i].cast<float>()});
   sim::DroneConfig c;

@@ -7,15 +7,12 @@
 #include <numbers>
 
 #include "core/swarm/anchor_drone.hpp"
+#include "sim/paper_layout.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
 
 namespace landloc::sim {
 namespace {
 
-// REFERENCE.md §1: AD target landing points and take-off points; LPS anchors and heights.
-const Eigen::Vector2d kTargets[4] = {{-2, 2}, {2, -2}, {2, 2}, {-2, -2}};
-const Eigen::Vector2d kTakeoffs[4] = {{-1, 0}, {1, 0}, {0, 1}, {0, -1}};
-const Eigen::Vector3d kLps[6] = {{-2, 2, 2.13}, {2, -2, 2.13}, {2, 0, 2.13}, {2, 2, 0.17}, {-2, -2, 0.17}, {-2, 0, 0.17}};
 constexpr uint8_t kFirstMdId = 10;
 constexpr double kRampS = 1.5;        // the commander's circle ramps (excluded from evaluation)
 constexpr double kCrystalPpm = 10.0;  // ± DW1000 crystal tolerance drawn per device (assumed)
@@ -59,18 +56,18 @@ MissionResult run_mission(const MissionConfig& cfg) {
   for (int i = 0; i < m; ++i) {
     const double ppm = rng.uniform(-kCrystalPpm, kCrystalPpm);
     if (lps) {
-      anchors[i] = &bed.add(static_cast<uint8_t>(i), kLps[i], ppm);
-      out.ads[i].target = out.ads[i].landed = out.ads[i].announced = kLps[i];
+      anchors[i] = &bed.add(static_cast<uint8_t>(i), kLpsAnchors[i], ppm);
+      out.ads[i].target = out.ads[i].landed = out.ads[i].announced = kLpsAnchors[i];
       continue;
     }
     DroneConfig c;
     c.key = 100u + static_cast<uint32_t>(i);
-    const Eigen::Vector3d target(kTargets[i].x(), kTargets[i].y(), 0.0);
+    const Eigen::Vector3d target(kAdTargets[i].x(), kAdTargets[i].y(), 0.0);
     out.ads[i].target = target;
     if (cfg.system == System::IdealLanding) {
       c.start_position = target;  // put down exactly on the target (paper §IV-A)
     } else {
-      const Eigen::Vector3d nominal(kTakeoffs[i].x(), kTakeoffs[i].y(), 0.0);
+      const Eigen::Vector3d nominal(kAdTakeoffs[i].x(), kAdTakeoffs[i].y(), 0.0);
       c.start_position = nominal + Eigen::Vector3d(rng.normal(0, cfg.placement_sigma_m), rng.normal(0, cfg.placement_sigma_m), 0.0);
       // Automatic landing starts the EKF at the known take-off point (§IV-B); self-localizing
       // knows nothing and starts its own frame at the origin (§IV-C).
@@ -142,7 +139,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     for (int i = 0; i < m; ++i) {
       Drone& d = *ad_drones[i];
       const float* p = asl[i]->position();
-      const Eigen::Vector3f pos(p[0] + static_cast<float>(kTakeoffs[0].x()), p[1] + static_cast<float>(kTakeoffs[0].y()),
+      const Eigen::Vector3f pos(p[0] + static_cast<float>(kAdTakeoffs[0].x()), p[1] + static_cast<float>(kAdTakeoffs[0].y()),
                                 d.estimator().state().position.z());
       const Eigen::Matrix3f R = d.estimator().state().attitude.toRotationMatrix();
       const float yaw = std::atan2(R(1, 0), R(0, 0));

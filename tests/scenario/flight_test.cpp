@@ -7,14 +7,13 @@
 #include <vector>
 
 #include "sim/drone.hpp"
+#include "sim/paper_layout.hpp"
 #include "sim/uwb/tdma_poller.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
 
 namespace landloc::sim {
 namespace {
 
-// LPS baseline layout of the paper (REFERENCE §1): corners and (±2, 0); three at 2.13 m, three at 0.17 m.
-const Eigen::Vector3d kLpsAnchors[6] = {{-2, 2, 2.13}, {2, -2, 2.13}, {2, 0, 2.13}, {2, 2, 0.17}, {-2, -2, 0.17}, {-2, 0, 0.17}};
 
 struct Window {
   double from_s, to_s;

@@ -9,12 +9,15 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/estimation/ekf/estimator.hpp"
+#include "sim/paper_layout.hpp"
 #include "sim/random.hpp"
 
 namespace landloc::est {
 namespace {
 
-const float kLps[6][3] = {{-2, 2, 2.13f}, {2, -2, 2.13f}, {2, 0, 2.13f}, {2, 2, 0.17f}, {-2, -2, 0.17f}, {-2, 0, 0.17f}};
+const Eigen::Vector3f kLps[6] = {sim::kLpsAnchors[0].cast<float>(), sim::kLpsAnchors[1].cast<float>(),
+                                 sim::kLpsAnchors[2].cast<float>(), sim::kLpsAnchors[3].cast<float>(),
+                                 sim::kLpsAnchors[4].cast<float>(), sim::kLpsAnchors[5].cast<float>()};
 
 ImuSample at_rest() {
   ImuSample s;
