@@ -65,13 +65,22 @@ void AnchorDroneRole::on_frame_heard(const uwb::Frame& frame, const uwb::RadioEv
     return;
   }
   const bool poll = frame.type == uwb::FrameType::RangeInitCoords || frame.type == uwb::FrameType::RangeInit;
-  if (leader() || !poll || frame.src != ad_id(0) || !is_md(frame.dst)) return;
-  ++counters_.leader_polls_heard;
+  const int k = static_cast<int>(frame.src) - config_.first_ad_id;  // index of the polling AD
+  if (leader() || !poll || !is_md(frame.dst) || k < 0 || k >= config_.index) return;
+  // AD0 times the cycle. A lower follower's poll re-times it only when AD0's was not heard, so
+  // the followers stay in step with each other if AD0 dies (free-running, their crystals would
+  // drift apart by up to 2 × 10 ppm: a 3 ms slot is lost within a few minutes).
+  if (k != 0 && heard_this_cycle_) return;
+  if (k == 0) {
+    ++counters_.leader_polls_heard;
+  } else {
+    ++counters_.lower_polls_heard;
+  }
   synced_ = true;
   heard_this_cycle_ = true;
   timed_by_leader_ = true;
-  // AD0's poll RMARKER left at about event.timestamp (ToF ≪ slot): our slot starts i·slot later.
-  next_poll_ticks_ = uwb::add40(event.timestamp_ticks, static_cast<int64_t>(us_to_ticks(uint64_t{config_.index} * config_.slot_us)));
+  // AD_k's poll RMARKER left at about event.timestamp (ToF ≪ slot): our slot starts (i−k)·slot later.
+  next_poll_ticks_ = uwb::add40(event.timestamp_ticks, static_cast<int64_t>(us_to_ticks(uint64_t(config_.index - k) * config_.slot_us)));
   next_md_ = static_cast<uint8_t>(frame.dst - config_.first_md_id);
   poll_pending_ = true;
 }

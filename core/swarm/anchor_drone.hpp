@@ -3,7 +3,8 @@
 // it polls MD_j every M·slot (DS-TWR 3-way, the poll carrying its position, so the MD gets the
 // range and learns where the anchor is). AD_i overhears AD0's poll of MD_j and polls the same MD
 // i·slot later. Between its own exchanges an AD turns its receiver off, and a follower wakes
-// just before AD0's next poll; if it misses that poll it keeps the predicted schedule.
+// just before AD0's next poll; if it misses that poll it takes its timing from a lower
+// follower's poll of the same MD, or else keeps the predicted schedule.
 #pragma once
 
 #include <cstdint>
@@ -31,6 +32,7 @@ struct AnchorDroneCounters {
   uint32_t polls_refused = 0;      // the initiator was busy or the radio refused
   uint32_t leader_polls_heard = 0;
   uint32_t leader_polls_missed = 0;  // a follower polled on its predicted schedule
+  uint32_t lower_polls_heard = 0;    // follower: cycles timed by a lower follower (AD0 unheard)
 };
 
 class AnchorDroneRole final : public uwb::EventHandler, public uwb::FrameMonitor {

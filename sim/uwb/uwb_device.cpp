@@ -22,14 +22,22 @@ UwbDevice::UwbDevice(EventQueue& queue, Medium& medium, const UwbDeviceConfig& c
 }
 
 void UwbDevice::handle(const uwb::RadioEvent& event) {
+  if (failed_) return;  // events already on their way to the software find it dead
   uwb::EventHandler& h = handler_ != nullptr ? *handler_ : static_cast<uwb::EventHandler&>(node_);
   arm(h.on_event(radio_, event));
+}
+
+void UwbDevice::fail() {
+  failed_ = true;
+  queue_.cancel(timer_);
+  timer_ = kNoEvent;
+  radio_.sleep();
 }
 
 void UwbDevice::arm(uwb::TimeoutUs timeout_us) {
   queue_.cancel(timer_);
   timer_ = kNoEvent;
-  if (timeout_us == uwb::kNoTimeout) return;
+  if (timeout_us == uwb::kNoTimeout || failed_) return;
   timer_ = queue_.schedule_in(from_microseconds(timeout_us), [this] {
     timer_ = kNoEvent;
     uwb::RadioEvent e;
@@ -38,9 +46,12 @@ void UwbDevice::arm(uwb::TimeoutUs timeout_us) {
   });
 }
 
-void UwbDevice::start_listening() { arm(node_.resume(radio_)); }
+void UwbDevice::start_listening() {
+  if (!failed_) arm(node_.resume(radio_));
+}
 
 uwb::StartResult UwbDevice::range_with(uint8_t peer, uwb::TwrMethod method, const float* position_m) {
+  if (failed_) return {uwb::RangeStatus::Aborted, uwb::kNoTimeout};  // a dead device starts nothing
   const uwb::StartResult r = initiator_.start(radio_, peer, method, position_m);
   if (r.status == uwb::RangeStatus::Ok) arm(r.timeout_us);
   return r;

@@ -54,6 +54,10 @@ class UwbDevice final : public uwb::RangingObserver, public uwb::MessageObserver
   // software timer with what the caller's own action returned.
   void set_handler(uwb::EventHandler* handler) { handler_ = handler; }
   void arm_timeout(uwb::TimeoutUs timeout_us) { arm(timeout_us); }
+  // The device dies (a crashed drone, a flat battery, a browned-out deck): the radio sleeps and
+  // the firmware stops, so no event, timeout, transmission or reception happens any more.
+  void fail();
+  bool failed() const { return failed_; }
 
   // Everything this device's stack reported, in order.
   const std::vector<uwb::RangeResult>& results() const { return results_; }
@@ -81,6 +85,7 @@ class UwbDevice final : public uwb::RangingObserver, public uwb::MessageObserver
   uwb::Messenger messenger_;
   uwb::EventHandler* handler_ = nullptr;
   EventId timer_ = kNoEvent;
+  bool failed_ = false;
   std::vector<uwb::RangeResult> results_;
   std::vector<ReceivedMessage> messages_;
   std::vector<uwb::MessageStatus> wait_outcomes_;

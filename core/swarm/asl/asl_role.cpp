@@ -14,6 +14,13 @@ uint32_t AslRole::us_since_begin(uwb::Radio& radio) const {
   return static_cast<uint32_t>(ticks_to_us(uwb::diff40(radio.device_time_ticks(), begin_ticks_)));
 }
 
+void AslRole::follow_leader(uint8_t leader_index) {
+  leader_ = leader_index;
+  rank_ = static_cast<uint8_t>(config_.index - leader_index);
+  count_ = static_cast<uint8_t>(config_.anchors - leader_index);
+  schedule_.anchors = count_;
+}
+
 uwb::TimeoutUs AslRole::begin(uwb::Radio& radio) {
   node_.set_monitor(this);
   node_.set_listening(true);
@@ -24,15 +31,25 @@ uwb::TimeoutUs AslRole::begin(uwb::Radio& radio) {
     return uwb::kNoTimeout;
   }
   if (node_.owner() == nullptr) node_.resume(radio);
-  if (config_.index == 0) {
-    // The epoch follows the last copy of the start, so every AD can place it from any copy.
-    out_length_ = encode_asl_start(0, out_payload_);
-    out_is_start_ = true;
-    out_left_ = config_.repeats;
-    next_out_ticks_ = begin_ticks_;
-    start_acquisition(uwb::add40(begin_ticks_, static_cast<int64_t>(us_to_ticks(uint64_t{config_.repeats} * config_.repeat_spacing_us))));
-  }
+  follow_leader(0);
+  takeover_ticks_ = uwb::add40(begin_ticks_, static_cast<int64_t>(us_to_ticks(uint64_t{config_.index} * config_.leader_timeout_us)));
+  if (config_.index == 0) lead(radio);
   return act(radio);
+}
+
+void AslRole::lead(uwb::Radio& radio) {
+  follow_leader(config_.index);
+  if (count_ < 3) {  // too few ADs left to fix a plane
+    phase_ = AslPhase::Failed;
+    return;
+  }
+  // The epoch follows the last copy of the start, so every AD can place it from any copy.
+  const uint64_t now = radio.device_time_ticks();
+  out_length_ = encode_asl_start(0, out_payload_);
+  out_is_start_ = true;
+  out_left_ = config_.repeats;
+  next_out_ticks_ = now;
+  start_acquisition(uwb::add40(now, static_cast<int64_t>(us_to_ticks(uint64_t{config_.repeats} * config_.repeat_spacing_us))));
 }
 
 void AslRole::start_acquisition(uint64_t epoch_ticks) {
@@ -40,34 +57,42 @@ void AslRole::start_acquisition(uint64_t epoch_ticks) {
   epoch_known_ = true;
   phase_ = AslPhase::Acquiring;
   next_measurement_ = 0;
-  next_measurement_ticks_ = uwb::add40(epoch_ticks, static_cast<int64_t>(us_to_ticks(schedule_.start_offset_us(config_.index))));
+  next_measurement_ticks_ = uwb::add40(epoch_ticks, static_cast<int64_t>(us_to_ticks(schedule_.start_offset_us(rank_))));
 }
 
 void AslRole::on_frame_heard(const uwb::Frame& frame, const uwb::RadioEvent& event) {
   uint8_t copy = 0;
-  if (frame.src == ad_id(0) && !epoch_known_ && config_.index != 0 && decode_asl_start(frame, &copy) &&
-      copy < config_.repeats) {
+  // A start from any lower AD: it leads (AD0 normally; its successor when AD0 is silent).
+  const int src_index = static_cast<int>(frame.src) - config_.first_ad_id;
+  if (!epoch_known_ && phase_ == AslPhase::WaitingForStart && src_index >= 0 && src_index < config_.index &&
+      decode_asl_start(frame, &copy) && copy < config_.repeats) {
+    follow_leader(static_cast<uint8_t>(src_index));
+    if (count_ < 3) {
+      phase_ = AslPhase::Failed;
+      return;
+    }
     const uint64_t after = static_cast<uint64_t>(config_.repeats - copy) * config_.repeat_spacing_us;
     start_acquisition(uwb::add40(event.timestamp_ticks, static_cast<int64_t>(us_to_ticks(after))));
     return;
   }
+  if (!epoch_known_) return;  // reports and coordinates only mean something under a known leader
   uint8_t from = 0, count = 0;
   AslPairReport pairs[kMaxAnchors];
-  if (config_.index == 0 && frame.dst == ad_id(0) && decode_asl_report(frame, &from, pairs, &count)) {
-    const int i = static_cast<int>(from) - config_.first_ad_id;
-    if (i <= 0 || i >= config_.anchors) return;
+  if (rank_ == 0 && frame.dst == ad_id(0) && decode_asl_report(frame, &from, pairs, &count)) {
+    const int i = static_cast<int>(from) - config_.first_ad_id - leader_;
+    if (i <= 0 || i >= count_) return;
     for (uint8_t k = 0; k < count; ++k) {
-      const int j = static_cast<int>(pairs[k].peer) - config_.first_ad_id;
-      if (j <= i || j >= config_.anchors) continue;
+      const int j = static_cast<int>(pairs[k].peer) - config_.first_ad_id - leader_;
+      if (j <= i || j >= count_) continue;
       distances_m_[i][j] = distances_m_[j][i] = pairs[k].mean_distance_m;
     }
     reported_[i] = true;
     return;
   }
   float xyz[kMaxAnchors][3];
-  if (config_.index != 0 && frame.src == ad_id(0) && phase_ != AslPhase::Done && decode_asl_coordinates(frame, xyz, &count) &&
-      count == config_.anchors) {
-    for (int a = 0; a < 3; ++a) own_position_m_[a] = xyz[config_.index][a];
+  if (rank_ != 0 && frame.src == ad_id(0) && phase_ != AslPhase::Done && decode_asl_coordinates(frame, xyz, &count) &&
+      count == count_) {
+    for (int a = 0; a < 3; ++a) own_position_m_[a] = xyz[rank_][a];
     for (uint8_t k = 0; k < count; ++k) {
       for (int a = 0; a < 3; ++a) coordinates_m_[k][a] = xyz[k][a];
     }
@@ -77,8 +102,8 @@ void AslRole::on_frame_heard(const uwb::Frame& frame, const uwb::RadioEvent& eve
 
 void AslRole::on_range(const uwb::RangeResult& r) {
   if (phase_ != AslPhase::Acquiring || !r.local_is_initiator || !r.has_range) return;
-  const int j = static_cast<int>(r.peer_id) - config_.first_ad_id;
-  if (j <= config_.index || j >= config_.anchors) return;
+  const int j = static_cast<int>(r.peer_id) - config_.first_ad_id - leader_;
+  if (j <= rank_ || j >= count_) return;
   sum_m_[j] += r.range_m;
   ++samples_[j];
 }
@@ -91,46 +116,46 @@ void AslRole::broadcast(uwb::Radio& radio, const uint8_t* payload, uint8_t lengt
 }
 
 void AslRole::finish_acquisition(uwb::Radio& radio) {
-  for (int j = config_.index + 1; j < config_.anchors; ++j) {
-    if (samples_[j] > 0) distances_m_[config_.index][j] = distances_m_[j][config_.index] = sum_m_[j] / samples_[j];
+  for (int j = rank_ + 1; j < count_; ++j) {
+    if (samples_[j] > 0) distances_m_[rank_][j] = distances_m_[j][rank_] = sum_m_[j] / samples_[j];
   }
   // The reports go out after everyone's acquisition, one AD after the other, so they never meet
   // a ranging exchange on the air.
   const uint64_t all_done = uwb::add40(epoch_ticks_, static_cast<int64_t>(us_to_ticks(schedule_.total_ranging_us())));
   const uint64_t burst = us_to_ticks(uint64_t{config_.repeats} * config_.repeat_spacing_us);
-  if (config_.index == 0) {
+  if (rank_ == 0) {
     timings_.own_ranging_done_us = us_since_begin(radio);
-    phase_ = AslPhase::Reporting;  // for AD0: collecting the others' reports
-    collect_deadline_ticks_ = uwb::add40(all_done, static_cast<int64_t>(burst * config_.anchors + us_to_ticks(config_.collect_timeout_us)));
+    phase_ = AslPhase::Reporting;  // for the leader: collecting the others' reports
+    collect_deadline_ticks_ = uwb::add40(all_done, static_cast<int64_t>(burst * count_ + us_to_ticks(config_.collect_timeout_us)));
     return;
   }
-  if (schedule_.peers_of(config_.index) == 0) {
+  if (schedule_.peers_of(rank_) == 0) {
     phase_ = AslPhase::WaitingForCoordinates;
     return;
   }
   AslPairReport pairs[kMaxAnchors];
   uint8_t n = 0;
-  for (int j = config_.index + 1; j < config_.anchors; ++j) {
+  for (int j = rank_ + 1; j < count_; ++j) {
     if (samples_[j] == 0) continue;
     pairs[n].peer = ad_id(static_cast<uint8_t>(j));
-    pairs[n].mean_distance_m = distances_m_[config_.index][j];
+    pairs[n].mean_distance_m = distances_m_[rank_][j];
     ++n;
   }
   uint8_t payload[uwb::kMaxPayloadLength];
-  const uint8_t length = encode_asl_report(ad_id(config_.index), pairs, n, payload);
+  const uint8_t length = encode_asl_report(ad_id(rank_), pairs, n, payload);
   broadcast(radio, payload, length);
   out_is_start_ = false;
-  next_out_ticks_ = uwb::add40(all_done, static_cast<int64_t>(burst * config_.index));
+  next_out_ticks_ = uwb::add40(all_done, static_cast<int64_t>(burst * rank_));
   phase_ = AslPhase::Reporting;
 }
 
 bool AslRole::all_pairs_known() const {
-  for (int j = 1; j < config_.anchors; ++j) {
-    if (samples_[j] == 0) return false;  // AD0's own pairs
+  for (int j = 1; j < count_; ++j) {
+    if (samples_[j] == 0) return false;  // the leader's own pairs
   }
-  for (int i = 1; i + 1 < config_.anchors; ++i) {
+  for (int i = 1; i + 1 < count_; ++i) {
     if (!reported_[i]) return false;
-    for (int j = i + 1; j < config_.anchors; ++j) {
+    for (int j = i + 1; j < count_; ++j) {
       if (!(distances_m_[i][j] > 0.0f)) return false;
     }
   }
@@ -139,7 +164,7 @@ bool AslRole::all_pairs_known() const {
 
 void AslRole::solve(uwb::Radio& radio) {
   timings_.reports_complete_us = us_since_begin(radio);
-  const int n = config_.anchors;
+  const int n = count_;
   est::DistanceMatrix d(n, n);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) d(i, j) = i == j ? 0.0f : distances_m_[i][j];
@@ -165,7 +190,7 @@ void AslRole::solve(uwb::Radio& radio) {
   // further copy would meet the next copy of that report.
   const uint64_t reports_end = uwb::add40(
       epoch_ticks_, static_cast<int64_t>(us_to_ticks(schedule_.total_ranging_us() +
-                                                     uint64_t{config_.anchors} * config_.repeats * config_.repeat_spacing_us)));
+                                                     uint64_t{count_} * config_.repeats * config_.repeat_spacing_us)));
   const uint64_t now = radio.device_time_ticks();
   next_out_ticks_ = uwb::diff40(reports_end, now) > 0 ? reports_end : now;
   timings_.coordinates_sent_us = static_cast<uint32_t>(ticks_to_us(uwb::diff40(next_out_ticks_, begin_ticks_)));
@@ -190,7 +215,7 @@ uwb::TimeoutUs AslRole::act(uwb::Radio& radio) {
   if (out_left_ > 0) {
     if (free && uwb::diff40(next_out_ticks_, now) <= kDueTicks) {
       if (out_is_start_) out_payload_[1] = static_cast<uint8_t>(config_.repeats - out_left_);
-      const bool to_ad0 = phase_ == AslPhase::Reporting && config_.index != 0;
+      const bool to_ad0 = phase_ == AslPhase::Reporting && rank_ != 0;
       const uint8_t dst = to_ad0 ? ad_id(0) : uwb::kBroadcastId;
       if (messenger_.send_msg(radio, dst, out_payload_, out_length_) == uwb::MessageStatus::Ok) {
         --out_left_;
@@ -198,14 +223,14 @@ uwb::TimeoutUs AslRole::act(uwb::Radio& radio) {
       }
     }
     if (out_left_ > 0) consider(next_out_ticks_);
-    if (out_left_ == 0 && phase_ == AslPhase::Reporting && config_.index != 0) phase_ = AslPhase::WaitingForCoordinates;
+    if (out_left_ == 0 && phase_ == AslPhase::Reporting && rank_ != 0) phase_ = AslPhase::WaitingForCoordinates;
   }
 
   if (phase_ == AslPhase::Acquiring) {
-    const uint32_t total = schedule_.peers_of(config_.index) * config_.measurements_per_pair;
+    const uint32_t total = schedule_.peers_of(rank_) * config_.measurements_per_pair;
     if (free && uwb::diff40(next_measurement_ticks_, now) <= kDueTicks) {
       if (next_measurement_ < total) {
-        const auto peer = static_cast<uint8_t>(config_.index + 1 + next_measurement_ / config_.measurements_per_pair);
+        const auto peer = static_cast<uint8_t>(rank_ + 1 + next_measurement_ / config_.measurements_per_pair);
         const uwb::StartResult s = initiator_.start(radio, ad_id(peer), uwb::TwrMethod::DoubleSided4);
         if (s.status == uwb::RangeStatus::Ok) node_timer_.note(radio, s.timeout_us);
         ++next_measurement_;
@@ -218,7 +243,15 @@ uwb::TimeoutUs AslRole::act(uwb::Radio& radio) {
     if (phase_ == AslPhase::Acquiring) consider(next_measurement_ticks_);
   }
 
-  if (config_.index == 0 && phase_ == AslPhase::Reporting) {
+  if (phase_ == AslPhase::WaitingForStart && !epoch_known_ && config_.index != 0) {
+    if (uwb::diff40(takeover_ticks_, now) <= 0) {
+      lead(radio);  // nobody lower has started: this AD leads
+      return act(radio);
+    }
+    consider(takeover_ticks_);
+  }
+
+  if (rank_ == 0 && epoch_known_ && phase_ == AslPhase::Reporting) {
     if (all_pairs_known()) {
       solve(radio);
       return act(radio);  // send the coordinates

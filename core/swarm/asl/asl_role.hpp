@@ -6,6 +6,12 @@
 // averages per pair. AD_i > 0 reports its averages to AD0 (repeated); AD0 builds the distance
 // matrix, runs classical MDS in the plane of the hovering ADs, fixes the frame (AD0 origin, AD1
 // on +x, AD2 at y > 0) and broadcasts every AD's coordinates (repeated).
+//
+// Leader succession: if AD0 is silent, AD_i takes the lead once it has heard no start for
+// i · leader_timeout_us after begin(), unless a lower AD started first. With leader AD_L the
+// procedure runs over AD_L … AD_{M−1} as if they were AD0 … AD_{M−1−L} (rank = index − L): the
+// schedule, the reports (to AD_L) and the frame (AD_L origin, AD_{L+1} on +x, AD_{L+2} at y > 0)
+// all shift. Fewer than 3 remaining ADs cannot fix a plane: Failed.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +36,10 @@ struct AslConfig {
   uint32_t repeat_spacing_us = 5000;
   uint32_t collect_timeout_us = 2000000;  // AD0 gives up on missing reports this long after the end
   float hover_height_m = 0.0f;            // z written into the coordinates (the ADs' common height)
+  // An AD waits this long per index for a start before it leads itself; 0.5 s is 100× the start
+  // burst (3 copies 5 ms apart), so a live AD0 is never overtaken while the ADs begin() within
+  // a few hundred ms of each other.
+  uint32_t leader_timeout_us = 500000;
 };
 
 enum class AslPhase : uint8_t { Idle, WaitingForStart, Acquiring, Reporting, WaitingForCoordinates, Done, Failed };
@@ -55,12 +65,17 @@ class AslRole final : public uwb::EventHandler, public uwb::FrameMonitor, public
   bool done() const { return phase_ == AslPhase::Done; }
   // This AD's position in the ASL frame (valid when done()).
   const float* position() const { return own_position_m_; }
-  // AD0: all coordinates and the MDS outcome.
+  // The leader: all coordinates (by rank) and the MDS outcome.
   const float (*coordinates() const)[3] { return coordinates_m_; }
   est::MdsStatus mds_status() const { return mds_status_; }
   float pair_mean_m(uint8_t i, uint8_t j) const { return distances_m_[i][j]; }
   uint16_t pair_samples(uint8_t j) const { return samples_[j]; }
   const AslTimings& timings() const { return timings_; }
+  // Succession: the index of the AD that leads (0 unless AD0 was silent), this AD's rank below
+  // it, and how many ADs take part (valid once the start is known).
+  uint8_t leader_index() const { return leader_; }
+  uint8_t rank() const { return rank_; }
+  uint8_t participants() const { return count_; }
 
  private:
   uwb::TimeoutUs act(uwb::Radio& radio);
@@ -70,7 +85,10 @@ class AslRole final : public uwb::EventHandler, public uwb::FrameMonitor, public
   void solve(uwb::Radio& radio);
   void broadcast(uwb::Radio& radio, const uint8_t* payload, uint8_t length);
   uint32_t us_since_begin(uwb::Radio& radio) const;
-  uint8_t ad_id(uint8_t i) const { return static_cast<uint8_t>(config_.first_ad_id + i); }
+  // UWB id of the AD of rank r (index leader + r).
+  uint8_t ad_id(uint8_t r) const { return static_cast<uint8_t>(config_.first_ad_id + leader_ + r); }
+  void follow_leader(uint8_t leader_index);
+  void lead(uwb::Radio& radio);  // start the procedure as its leader
 
   uwb::Node& node_;
   uwb::TwrInitiator& initiator_;
@@ -82,6 +100,10 @@ class AslRole final : public uwb::EventHandler, public uwb::FrameMonitor, public
   uint64_t begin_ticks_ = 0;
   uint64_t epoch_ticks_ = 0;
   bool epoch_known_ = false;
+  uint8_t leader_ = 0;  // index of the leading AD
+  uint8_t rank_ = 0;    // index − leader_
+  uint8_t count_ = 0;   // anchors − leader_
+  uint64_t takeover_ticks_ = 0;  // no start heard by then: lead
 
   // Own acquisition: measurement k of `measurements_per_pair · peers` at epoch + offset + k·Δt.
   uint32_t next_measurement_ = 0;
@@ -96,7 +118,7 @@ class AslRole final : public uwb::EventHandler, public uwb::FrameMonitor, public
   uint64_t next_out_ticks_ = 0;
   bool out_is_start_ = false;
 
-  // AD0: the distance matrix as it fills in.
+  // The leader: the distance matrix as it fills in (by rank).
   float distances_m_[kMaxAnchors][kMaxAnchors] = {};
   bool reported_[kMaxAnchors] = {};
   uint64_t collect_deadline_ticks_ = 0;

@@ -103,7 +103,7 @@ TEST(AnchorDrone, AFollowerThatMissesAd0KeepsItsSlotAndAdsSleepBetweenSlots) {
     EXPECT_GT(c.polls_started, 35u);
     // With 1 % frame loss some AD0 polls go unheard; the follower polls on its prediction.
     // (± 1: a poll heard at the very end of the run is still pending.)
-    EXPECT_NEAR(c.polls_started, c.leader_polls_heard + c.leader_polls_missed, 1.0);
+    EXPECT_NEAR(c.polls_started, c.leader_polls_heard + c.lower_polls_heard + c.leader_polls_missed, 1.0);
   }
   // Receivers off between slots: every AD spends most of its time idle, not in RX (357 mW).
   const sim::SimTime now = s.bed.queue().now();
@@ -114,6 +114,25 @@ TEST(AnchorDrone, AFollowerThatMissesAd0KeepsItsSlotAndAdsSleepBetweenSlots) {
   // An MD listens all the time, except while it transmits and while its software re-arms the
   // receiver after each of the ~1000 frames per second it hears (DW1000 stops RX after a frame).
   EXPECT_GT(s.mds_[0]->radio().energy().seconds_in(sim::RadioPowerState::Rx, now) / sim::to_seconds(now), 0.75);
+}
+
+// AD0 dies after landing. The followers keep serving: AD2 and AD3 take their timing from AD1's
+// polls, so their crystals (−5, +2, +9 ppm here) cannot walk them into each other's slots; five
+// minutes later every MD still hears AD1…AD3 at the full 48 ms round (free-running, they do not).
+TEST(AnchorDrone, AfterAd0DiesTheFollowersStayInStepAndKeepServing) {
+  Swarm s(4);
+  s.start();
+  s.bed.run_for(1.0);
+  s.ads[0]->fail();
+  s.bed.run_for(300.0);
+  for (auto* md : s.mds_) md->clear_records();
+  s.bed.run_for(9.6);  // 200 rounds
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_EQ(ranges_from(*s.mds_[j], 0), 0);
+    for (uint8_t i = 1; i < 4; ++i) EXPECT_GE(ranges_from(*s.mds_[j], i), 185) << "MD" << j << " from AD" << int(i);
+  }
+  EXPECT_EQ(s.roles[1]->counters().lower_polls_heard, 0u);  // nobody below AD1 is left
+  for (int i = 2; i < 4; ++i) EXPECT_GT(s.roles[i]->counters().lower_polls_heard, 2000u) << "AD" << i;
 }
 
 }  // namespace

@@ -90,5 +90,44 @@ TEST(AslRole, DefaultChannelAndTheLatencySplit) {
   EXPECT_LE(t.reports_complete_us, t.coordinates_sent_us);
 }
 
+// AD0 is dead before the procedure (a crashed drone): AD1 waits one leader timeout, leads, and the
+// three others self-localize in AD1's frame (AD1 origin, AD2 on +x, AD3 at y > 0).
+TEST(AslRole, ASilentAd0IsReplacedByAd1AndTheOthersLocalizeInItsFrame) {
+  AslRun r(sim::ideal_channel());
+  r.devs[0]->fail();
+  r.run(5.0);
+  EXPECT_FALSE(r.roles[0]->done());
+  for (int i = 1; i < 4; ++i) {
+    ASSERT_TRUE(r.roles[i]->done()) << "AD" << i << " phase " << int(r.roles[i]->phase());
+    EXPECT_EQ(r.roles[i]->leader_index(), 1);
+    EXPECT_EQ(r.roles[i]->rank(), i - 1);
+    EXPECT_EQ(r.roles[i]->participants(), 3);
+  }
+  est::MdsCoordinates t = est::MdsCoordinates::Zero(3, 3);
+  for (int i = 1; i < 4; ++i) t.row(i - 1) << static_cast<float>(kHover[i].x()), static_cast<float>(kHover[i].y()), 0.0f;
+  ASSERT_TRUE(est::fix_gauge(t, 2));
+  for (int i = 1; i < 4; ++i) {
+    const float* p = r.roles[i]->position();
+    EXPECT_NEAR(p[0], t(i - 1, 0), 0.005) << "AD" << i;
+    EXPECT_NEAR(p[1], t(i - 1, 1), 0.005) << "AD" << i;
+  }
+  EXPECT_NEAR(r.roles[1]->position()[0], 0.0f, 1e-6f);
+  EXPECT_GT(r.roles[3]->position()[1], 0.0f);
+  // The lead passes after one timeout; 3 pairs then take 300 × 4 ms in all.
+  const AslTimings& tm = r.roles[1]->timings();
+  EXPECT_GT(tm.coordinates_sent_us * 1e-6, 0.5 + 1.2);
+  EXPECT_LT(tm.coordinates_sent_us * 1e-6, 0.5 + 1.2 + 0.2);
+}
+
+// With AD0 and AD1 both dead, AD2 would lead two ADs: no plane can be fixed, and both say so.
+TEST(AslRole, TooFewLiveAdsFail) {
+  AslRun r(sim::ideal_channel());
+  r.devs[0]->fail();
+  r.devs[1]->fail();
+  r.run(3.0);
+  EXPECT_EQ(r.roles[2]->phase(), AslPhase::Failed);
+  EXPECT_EQ(r.roles[3]->phase(), AslPhase::Failed);
+}
+
 }  // namespace
 }  // namespace landloc::swarm
