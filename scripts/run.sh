@@ -2,13 +2,15 @@
 # SPDX-License-Identifier: MIT
 # The main job: the paper's experiments in simulation (`landloc reproduce`: 3 systems + the LPS
 # baseline × 4 and 8 mission-drones × 5 repetitions), its table beside the paper's numbers,
-# out/reproduce/results.json and the figures; then the benches, which write bench/results.json.
+# out/reproduce/results.json and the figures; the fault scenarios against their fault-free twins
+# (out/faults/faults.json); then the benches, which write bench/results.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset default
 cmake --build --preset default -j"$(nproc)"
 build/default/apps/landloc/landloc reproduce --out out/reproduce
+build/default/apps/landloc/landloc faults scenarios/faults --out out/faults --repetitions 5
 build/default/bench/landloc_bench_uwb --out bench/results.json
 build/default/bench/landloc_bench_ekf --out bench/results.json
 build/default/bench/landloc_bench_vehicle --out bench/results.json

@@ -15,7 +15,6 @@ namespace {
 
 constexpr uint8_t kFirstMdId = 10;
 constexpr double kRampS = 1.5;        // the commander's circle ramps (excluded from evaluation)
-constexpr double kCrystalPpm = 10.0;  // ± DW1000 crystal tolerance drawn per device (assumed)
 
 double energy_j(UwbDevice* d, EventQueue& q) { return d->radio().energy().energy_j(q.now()); }
 
@@ -42,19 +41,47 @@ MissionResult run_mission(const MissionConfig& cfg) {
     out.error = "circle_duration_s must exceed 4 s (two 1.5 s ramps and some cruise)";
     return out;
   }
+  const FaultConfig& f = cfg.faults;
+  const int m_nominal = cfg.system == System::Lps ? 6 : 4;
+  if (!(f.crystal_ppm_max >= 0.0 && f.crystal_ppm_max <= 200.0)) {
+    out.error = "faults.crystal_ppm_max must be within [0, 200] ppm";
+    return out;
+  }
+  if (f.ad_failure_index >= m_nominal) {
+    out.error = "faults.ad_failure.index must name one of the " + std::to_string(m_nominal) + " anchors";
+    return out;
+  }
+  if (f.asl_leader_failure && cfg.system != System::SelfLocalizing) {
+    out.error = "faults.asl_leader_failure needs the self-localizing system (only it runs the ASL)";
+    return out;
+  }
+  if (f.late_md_join_s >= 0.0 && cfg.mission_drones < 2) {
+    out.error = "faults.late_md_join_s needs at least 2 mission-drones (the last one joins late)";
+    return out;
+  }
   UwbTestbed bed(cfg.channel, cfg.seed);
   EventQueue& q = bed.queue();
   Rng rng = Rng::stream(cfg.seed, {0x3155105});
   const bool lps = cfg.system == System::Lps;
   const int m = lps ? 6 : 4;
   const int n = cfg.mission_drones;
+  const double ppm_max = f.crystal_ppm_max;
+  std::unique_ptr<ForeignTransmitter> foreign;
+  if (f.foreign_frames_hz > 0.0) {
+    ForeignTrafficConfig fc;
+    fc.position = {0.0, 0.0, 1.0};  // above the middle of the arena: every receiver hears it
+    fc.rate_hz = f.foreign_frames_hz;
+    fc.kind = f.foreign_kind;
+    foreign = std::make_unique<ForeignTransmitter>(q, bed.medium(), fc, cfg.seed);
+    foreign->start();
+  }
 
   // --- Anchors ---
   std::vector<std::unique_ptr<Drone>> ad_drones;
   std::vector<UwbDevice*> anchors(m, nullptr);
   out.ads.resize(m);
   for (int i = 0; i < m; ++i) {
-    const double ppm = rng.uniform(-kCrystalPpm, kCrystalPpm);
+    const double ppm = rng.uniform(-ppm_max, ppm_max);
     if (lps) {
       anchors[i] = &bed.add(static_cast<uint8_t>(i), kLpsAnchors[i], ppm);
       out.ads[i].target = out.ads[i].landed = out.ads[i].announced = kLpsAnchors[i];
@@ -102,6 +129,11 @@ MissionResult run_mission(const MissionConfig& cfg) {
   } else if (cfg.system == System::SelfLocalizing) {
     for (auto& d : ad_drones) d->commander().takeoff(0.5, cfg.ad_cruise_height_m, 1.5);
     q.run_until(from_seconds(2.5));
+    if (f.asl_leader_failure) {
+      anchors[0]->fail();  // its UWB dies; the drone lands where it hovers
+      out.ads[0].failed = true;
+      ad_drones[0]->commander().land(to_seconds(q.now()), 2.0);
+    }
     // Anchor self-localization while hovering.
     for (int i = 0; i < m; ++i) {
       swarm::AslConfig a;
@@ -119,8 +151,12 @@ MissionResult run_mission(const MissionConfig& cfg) {
     const double asl_start = to_seconds(q.now());
     while (true) {
       q.run_until(q.now() + from_seconds(0.01));
-      const bool all_done = std::all_of(asl.begin(), asl.end(), [](const auto& r) { return r->done(); });
-      const bool failed = std::any_of(asl.begin(), asl.end(), [](const auto& r) { return r->phase() == swarm::AslPhase::Failed; });
+      bool all_done = true, failed = false;
+      for (int i = 0; i < m; ++i) {
+        if (out.ads[i].failed) continue;
+        all_done = all_done && asl[i]->done();
+        failed = failed || asl[i]->phase() == swarm::AslPhase::Failed;
+      }
       if (all_done) break;
       if (failed || to_seconds(q.now()) > asl_start + 15.0) {
         asl_failed = true;
@@ -128,18 +164,26 @@ MissionResult run_mission(const MissionConfig& cfg) {
       }
     }
     out.asl_ran = true;
-    out.asl = asl[0]->timings();
+    const int leader = out.ads[0].failed ? 1 : 0;  // AD1 succeeds a dead AD0 (AslRole)
+    out.asl_leader = asl[leader]->leader_index();
+    out.asl = asl[out.asl_leader]->timings();
     if (asl_failed) {
       out.error = "anchor self-localization did not complete";
       return out;
     }
-    // Each AD takes its ASL position as its estimate; the frame is AD0's nominal take-off point
-    // with AD1 along +x (the paper's take-off layout puts AD1 on +x of AD0 and AD2 at y > 0).
+    // Each AD takes its ASL position as its estimate; the frame is the leader's nominal take-off
+    // point with the next AD along +x, turned into the take-off layout's frame (the paper's layout
+    // puts AD1 on +x of AD0 and AD2 at y > 0, so with AD0 leading the turn is the identity).
     const double t_reset = to_seconds(q.now());
+    const int lead = out.asl_leader;
+    const Eigen::Vector2d axis = (kAdTakeoffs[lead + 1] - kAdTakeoffs[lead]).head<2>();
+    const float ax_c = static_cast<float>(axis.x() / axis.norm()), ax_s = static_cast<float>(axis.y() / axis.norm());
     for (int i = 0; i < m; ++i) {
+      if (out.ads[i].failed) continue;
       Drone& d = *ad_drones[i];
       const float* p = asl[i]->position();
-      const Eigen::Vector3f pos(p[0] + static_cast<float>(kAdTakeoffs[0].x()), p[1] + static_cast<float>(kAdTakeoffs[0].y()),
+      const Eigen::Vector3f pos(ax_c * p[0] - ax_s * p[1] + static_cast<float>(kAdTakeoffs[lead].x()),
+                                ax_s * p[0] + ax_c * p[1] + static_cast<float>(kAdTakeoffs[lead].y()),
                                 d.estimator().state().position.z());
       const Eigen::Matrix3f R = d.estimator().state().attitude.toRotationMatrix();
       const float yaw = std::atan2(R(1, 0), R(0, 0));
@@ -149,36 +193,49 @@ MissionResult run_mission(const MissionConfig& cfg) {
       anchors[i]->on_result = [&d](const uwb::RangeResult& r) { d.handle_range(r); };
     }
     q.run_until(q.now() + from_seconds(0.6));
-    for (int i = 0; i < m; ++i) t_serve = std::max(t_serve, fly_to_target_and_land(i, to_seconds(q.now())));
+    for (int i = 0; i < m; ++i) {
+      if (!out.ads[i].failed) t_serve = std::max(t_serve, fly_to_target_and_land(i, to_seconds(q.now())));
+    }
   }
   q.run_until(from_seconds(t_serve));
 
   // --- The ADs serve the MDs (paper §IV): AD0 leads, AD_i follows i·slot later ---
-  std::vector<std::unique_ptr<swarm::AnchorDroneRole>> serve;
+  // Only live ADs serve; after a succession they are AD_L … AD_{M−1}, indexed from the leader.
+  const int first_live = out.ads[0].failed ? out.asl_leader : 0;
+  const bool late_join = f.late_md_join_s >= 0.0;
+  std::vector<std::unique_ptr<swarm::AnchorDroneRole>> serve(m);
   std::vector<double> ad_energy0(m);
-  for (int i = 0; i < m; ++i) {
+  for (int i = first_live; i < m; ++i) {
     if (!lps) {
       const Drone& d = *ad_drones[i];
       out.ads[i].landed = d.body().state().position_m;
       out.ads[i].announced = cfg.system == System::IdealLanding ? out.ads[i].target : d.estimated_position();
     }
     swarm::AnchorDroneConfig a;
-    a.index = static_cast<uint8_t>(i);
-    a.anchors = static_cast<uint8_t>(m);
-    a.mission_drones = static_cast<uint8_t>(n);
+    a.index = static_cast<uint8_t>(i - first_live);
+    a.anchors = static_cast<uint8_t>(m - first_live);
+    a.first_ad_id = static_cast<uint8_t>(first_live);
+    a.mission_drones = static_cast<uint8_t>(late_join ? n - 1 : n);
     a.first_md_id = kFirstMdId;
     a.slot_us = cfg.slot_us;
     UwbDevice* dev = anchors[i];
-    serve.push_back(std::make_unique<swarm::AnchorDroneRole>(dev->node(), dev->initiator(), dev->messenger(), a));
+    serve[i] = std::make_unique<swarm::AnchorDroneRole>(dev->node(), dev->initiator(), dev->messenger(), a);
     const Eigen::Vector3f p = out.ads[i].announced.cast<float>();
-    serve.back()->set_position(p.data());
-    dev->set_handler(serve.back().get());
+    serve[i]->set_position(p.data());
+    dev->set_handler(serve[i].get());
     ad_energy0[i] = energy_j(dev, q);
   }
-  for (int i = m - 1; i >= 1; --i) anchors[i]->arm_timeout(serve[i]->start(anchors[i]->radio()));
+  for (int i = m - 1; i >= first_live + 1; --i) anchors[i]->arm_timeout(serve[i]->start(anchors[i]->radio()));
   q.run_until(q.now() + from_microseconds(1000));
-  anchors[0]->arm_timeout(serve[0]->start(anchors[0]->radio()));
+  anchors[first_live]->arm_timeout(serve[first_live]->start(anchors[first_live]->radio()));
   const double t_serving = to_seconds(q.now());
+  out.serving_from_s = t_serving;
+  if (f.ad_failure_index >= 0 && !out.ads[f.ad_failure_index].failed) {
+    q.schedule_at(from_seconds(t_serving + f.ad_failure_after_s), [&out, &anchors, &f] {
+      anchors[f.ad_failure_index]->fail();
+      out.ads[f.ad_failure_index].failed = true;
+    });
+  }
 
   // --- Mission-drones: on the ground at their entry points of the circle, EKF position unknown ---
   std::vector<std::unique_ptr<Drone>> mds;
@@ -199,45 +256,72 @@ MissionResult run_mission(const MissionConfig& cfg) {
     c.record_sensors = cfg.record_md_sensors;
     UwbDeviceConfig u;
     u.id = static_cast<uint8_t>(kFirstMdId + j);
-    u.radio.crystal_ppm = rng.uniform(-kCrystalPpm, kCrystalPpm);
+    u.radio.crystal_ppm = rng.uniform(-ppm_max, ppm_max);
     c.uwb = u;
     mds.push_back(std::make_unique<Drone>(q, &bed.medium(), c, cfg.seed));
     Drone* d = mds.back().get();
     std::vector<double>* times = &out.mds[j].ranges_from_ad0_s;
-    d->uwb()->on_result = [d, times, &q](const uwb::RangeResult& r) {
-      if (r.has_range && !r.local_is_initiator && r.peer_id == 0) times->push_back(to_seconds(q.now()));
+    const auto lead_id = static_cast<uint8_t>(first_live);  // the serving leader: AD0, or its successor
+    d->uwb()->on_result = [d, times, &q, lead_id](const uwb::RangeResult& r) {
+      if (r.has_range && !r.local_is_initiator && r.peer_id == lead_id) times->push_back(to_seconds(q.now()));
       d->handle_range(r);
     };
+    out.mds[j].eval_from_s = out.circle_from_s;
+    out.mds[j].eval_to_s = out.circle_to_s;
+    if (late_join && j == n - 1) continue;  // powered on later (below)
     d->start();
   }
   // While the ranges converge their EKFs on the ground, the MDs' commanders still rest where the
   // estimators started (the origin); once converged, the flight is planned from where each MD
   // believes it stands.
-  q.run_until(from_seconds(t_takeoff - 0.05));
-  for (int j = 0; j < n; ++j) {
+  const auto plan_flight = [&](int j, double takeoff_s) {
     Drone& d = *mds[j];
     d.commander().set_rest_pose(d.estimated_position(), 0.0);
     CircleTrajectory circle;
     circle.radius_m = cfg.circle_radius_m;
     circle.height_m = cfg.circle_height_m;
     circle.phase_rad = 2.0 * std::numbers::pi * j / n;
-    circle.start_time_s = t_circle;
+    circle.start_time_s = takeoff_s + 3.0;
     circle.duration_s = cfg.circle_duration_s;
     circle.speed_mps = circle.cruise_speed_for_mean(cfg.circle_mean_speed_mps);
-    d.commander().takeoff(t_takeoff, cfg.circle_height_m, 2.0);
-    d.commander().circle(t_takeoff + 2.5, circle);
-    d.commander().land(t_circle + cfg.circle_duration_s + 0.5, 2.0);
-  }
-  q.run_until(from_seconds(out.circle_from_s));
+    d.commander().takeoff(takeoff_s, cfg.circle_height_m, 2.0);
+    d.commander().circle(takeoff_s + 2.5, circle);
+    d.commander().land(takeoff_s + 3.0 + cfg.circle_duration_s + 0.5, 2.0);
+  };
+  // The late MD: powered on mid-mission; AD0 (the serving leader) announces the new MD count, and
+  // it flies its own circle once its EKF has converged on the ground, like the others did.
+  double t_end = t_circle + cfg.circle_duration_s + 3.5;
   std::vector<double> md_energy0(n);
-  for (int j = 0; j < n; ++j) md_energy0[j] = energy_j(mds[j]->uwb(), q);
+  if (late_join) {
+    const int j = n - 1;
+    const double t_join = t_serving + f.late_md_join_s;
+    const double t_late_takeoff = t_join + 2.0;
+    out.mds[j].joined_late = true;
+    out.mds[j].eval_from_s = t_late_takeoff + 3.0 + kRampS;
+    out.mds[j].eval_to_s = t_late_takeoff + 3.0 + cfg.circle_duration_s - kRampS;
+    t_end = std::max(t_end, t_late_takeoff + 3.0 + cfg.circle_duration_s + 3.5);
+    q.schedule_at(from_seconds(t_join), [&, j, first_live] {
+      mds[j]->start();
+      serve[first_live]->announce_mission_drones(static_cast<uint8_t>(n));
+    });
+    q.schedule_at(from_seconds(t_late_takeoff - 0.05), [&, j, t_late_takeoff] { plan_flight(j, t_late_takeoff); });
+    q.schedule_at(from_seconds(out.mds[j].eval_from_s), [&, j] { md_energy0[j] = energy_j(mds[j]->uwb(), q); });
+    q.schedule_at(from_seconds(out.mds[j].eval_to_s), [&, j] {
+      out.mds[j].uwb_power_w = (energy_j(mds[j]->uwb(), q) - md_energy0[j]) / (out.mds[j].eval_to_s - out.mds[j].eval_from_s);
+    });
+  }
+  const int on_time = late_join ? n - 1 : n;
+  q.run_until(from_seconds(t_takeoff - 0.05));
+  for (int j = 0; j < on_time; ++j) plan_flight(j, t_takeoff);
+  q.run_until(from_seconds(out.circle_from_s));
+  for (int j = 0; j < on_time; ++j) md_energy0[j] = energy_j(mds[j]->uwb(), q);
   q.run_until(from_seconds(out.circle_to_s));
   const double window = out.circle_to_s - out.circle_from_s;
-  for (int j = 0; j < n; ++j) out.mds[j].uwb_power_w = (energy_j(mds[j]->uwb(), q) - md_energy0[j]) / window;
-  for (int i = 0; i < m; ++i) {
+  for (int j = 0; j < on_time; ++j) out.mds[j].uwb_power_w = (energy_j(mds[j]->uwb(), q) - md_energy0[j]) / window;
+  for (int i = first_live; i < m; ++i) {
     out.ads[i].uwb_power_w = (energy_j(anchors[i], q) - ad_energy0[i]) / (to_seconds(q.now()) - t_serving);
   }
-  q.run_until(from_seconds(t_circle + cfg.circle_duration_s + 3.5));
+  q.run_until(from_seconds(t_end));
   for (int j = 0; j < n; ++j) {
     out.mds[j].log = mds[j]->log();
     out.mds[j].range_log = mds[j]->range_log();

@@ -14,11 +14,23 @@
 #include "core/swarm/asl/asl_role.hpp"
 #include "sim/drone.hpp"
 #include "sim/uwb/channel_model.hpp"
+#include "sim/uwb/foreign_transmitter.hpp"
 
 namespace landloc::sim {
 
 enum class System : uint8_t { IdealLanding, AutomaticLanding, SelfLocalizing, Lps };
 const char* to_string(System s);
+
+// What goes wrong in the field (issue 7). The defaults are the fault-free mission.
+struct FaultConfig {
+  double crystal_ppm_max = 10.0;  // each device's crystal offset ~ U(−max, +max) ppm
+  double foreign_frames_hz = 0.0;  // another UWB system on the channel (0: none)
+  ForeignKind foreign_kind = ForeignKind::Mixed;
+  double late_md_join_s = -1.0;    // ≥ 0: the last MD powers on this long after the ADs serve
+  int ad_failure_index = -1;       // ≥ 0: this AD dies after landing …
+  double ad_failure_after_s = 5.0; // … this long after the ADs start serving
+  bool asl_leader_failure = false; // AD0 dies after take-off, before the anchor self-localization
+};
 
 struct MissionConfig {
   System system = System::IdealLanding;
@@ -38,6 +50,7 @@ struct MissionConfig {
   uint32_t slot_us = 3000;               // paper §IV
   uint16_t asl_measurements_per_pair = 100;  // n_meas, paper §IV-C
   bool record_md_sensors = false;  // keep each MD's sensor streams (for --usd-logs)
+  FaultConfig faults{};
 };
 
 struct AdOutcome {
@@ -45,15 +58,18 @@ struct AdOutcome {
   Eigen::Vector3d landed = Eigen::Vector3d::Zero();     // where it really stands
   Eigen::Vector3d announced = Eigen::Vector3d::Zero();  // what it puts in its polls
   double uwb_power_w = 0.0;                             // mean while serving the MDs
+  bool failed = false;                                  // died (FaultConfig): no landing/power figures
 };
 
 struct MdOutcome {
   std::vector<DroneSample> log;  // 100 Hz: truth, estimate, setpoint
   std::vector<RangeSample> range_log;  // every range handed to the EKF
   SensorRecord sensors;                // when MissionConfig::record_md_sensors
-  std::vector<double> ranges_from_ad0_s;  // arrival times of AD0's ranges (round period)
+  std::vector<double> ranges_from_ad0_s;  // arrival times of the serving leader's (AD0's) ranges (round period)
   uint32_t ranges = 0;
   double uwb_power_w = 0.0;  // mean over the circle
+  double eval_from_s = 0.0, eval_to_s = 0.0;  // its evaluation window (its own circle's cruise)
+  bool joined_late = false;
 };
 
 struct MissionResult {
@@ -62,6 +78,8 @@ struct MissionResult {
   std::vector<AdOutcome> ads;
   std::vector<MdOutcome> mds;
   double circle_from_s = 0.0, circle_to_s = 0.0;  // the evaluation window (cruise part of the circle)
+  double serving_from_s = 0.0;  // when the ADs started serving the MDs
+  int asl_leader = 0;  // index of the AD that led the self-localization (succession after a fault)
   bool asl_ran = false;
   swarm::AslTimings asl{};
   double sim_seconds = 0.0;

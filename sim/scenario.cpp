@@ -75,12 +75,24 @@ class Reader {
     *out = static_cast<Int>(i);
   }
 
+  void boolean(const YAML::Node& map, const std::string& where, const std::string& key, bool* out) {
+    const YAML::Node v = map[key];
+    if (!v) return;
+    const std::string name = where.empty() ? key : where + "." + key;
+    bool b = false;
+    if (!v.IsScalar() || !YAML::convert<bool>::decode(v, b)) {
+      fail(v, name, "must be true or false, got '" + (v.IsScalar() ? v.Scalar() : std::string("a ") + kind(v)) + "'");
+      return;
+    }
+    *out = b;
+  }
+
   // A sub-map: absent is fine, anything but a map is an error.
-  bool section(const YAML::Node& root, const std::string& key, YAML::Node* out) {
+  bool section(const YAML::Node& root, const std::string& key, YAML::Node* out, const std::string& where = "") {
     const YAML::Node v = root[key];
     if (!v) return false;
     if (!v.IsMap()) {
-      fail(v, key, std::string("must be a map of keys, got a ") + kind(v));
+      fail(v, where.empty() ? key : where + "." + key, std::string("must be a map of keys, got a ") + kind(v));
       return false;
     }
     *out = v;
@@ -125,7 +137,7 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
   }
   Reader in(file_name);
   MissionConfig& c = r.config;
-  in.only_keys(root, "", {"system", "mission_drones", "seed", "circle", "anchors", "tdma", "asl", "channel"});
+  in.only_keys(root, "", {"system", "mission_drones", "seed", "circle", "anchors", "tdma", "asl", "channel", "faults"});
   const YAML::Node sys = root["system"];
   if (!sys) {
     in.fail(root, "system", "missing (ideal-landing, automatic-landing, self-localizing or lps)");
@@ -167,6 +179,45 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
     in.number(s, "channel", "nlos_probability", 0.0, 1.0, &c.channel.nlos_probability);
     in.number(s, "channel", "nlos_excess_mean_m", 0.0, 10.0, &c.channel.nlos_excess_mean_m);
     in.number(s, "channel", "packet_loss", 0.0, 0.99, &c.channel.packet_loss);
+  }
+  if (in.section(root, "faults", &s)) {
+    FaultConfig& f = c.faults;
+    in.only_keys(s, "faults", {"crystal_ppm_max", "foreign_frames_hz", "foreign_kind", "late_md_join_s", "ad_failure",
+                               "asl_leader_failure"});
+    in.number(s, "faults", "crystal_ppm_max", 0.0, 200.0, &f.crystal_ppm_max);
+    in.number(s, "faults", "foreign_frames_hz", 0.0, 20000.0, &f.foreign_frames_hz);
+    if (const YAML::Node k = s["foreign_kind"]) {
+      static const std::pair<const char*, ForeignKind> kinds[] = {{"bad-control-byte", ForeignKind::BadControlByte},
+                                                                  {"unknown-type", ForeignKind::UnknownType},
+                                                                  {"bad-length", ForeignKind::BadLength},
+                                                                  {"mixed", ForeignKind::Mixed}};
+      bool found = false;
+      for (const auto& [name, kind] : kinds) {
+        if (k.IsScalar() && k.Scalar() == name) {
+          f.foreign_kind = kind;
+          found = true;
+        }
+      }
+      if (!found) in.fail(k, "faults.foreign_kind", "must be bad-control-byte, unknown-type, bad-length or mixed");
+    }
+    in.number(s, "faults", "late_md_join_s", 0.0, 600.0, &f.late_md_join_s);
+    YAML::Node a;
+    if (in.section(s, "ad_failure", &a, "faults")) {
+      in.only_keys(a, "faults.ad_failure", {"index", "after_s"});
+      if (!a["index"]) in.fail(a, "faults.ad_failure.index", "missing (which AD dies, 0…3)");
+      in.integer(a, "faults.ad_failure", "index", 0, 5, &f.ad_failure_index);
+      in.number(a, "faults.ad_failure", "after_s", 0.0, 600.0, &f.ad_failure_after_s);
+    }
+    in.boolean(s, "faults", "asl_leader_failure", &f.asl_leader_failure);
+    if (!in.failed() && f.asl_leader_failure && c.system != System::SelfLocalizing) {
+      in.fail(s["asl_leader_failure"], "faults.asl_leader_failure", "needs system: self-localizing (only it runs the ASL)");
+    }
+    if (!in.failed() && f.ad_failure_index >= (c.system == System::Lps ? 6 : 4)) {
+      in.fail(a["index"], "faults.ad_failure.index", "names no anchor of this system");
+    }
+    if (!in.failed() && f.late_md_join_s >= 0.0 && c.mission_drones < 2) {
+      in.fail(s["late_md_join_s"], "faults.late_md_join_s", "needs mission_drones ≥ 2 (the last one joins late)");
+    }
   }
   if (in.failed()) {
     r.error = in.error();

@@ -48,3 +48,10 @@ include(${PROJECT_SOURCE_DIR}/ports/crazyflie/port_tests.cmake OPTIONAL)
 # Figure scripts (tools/), run with Debian's /usr/bin/python3; skipped (77) without matplotlib.
 add_test(NAME plot_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval/plot_scripts_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_scripts)
 set_tests_properties(plot_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The fault scenarios (issue 7): whole missions under packet loss, NLOS, clock offsets, foreign
+# traffic, a late MD and dead ADs; ctest label `fault`.
+add_executable(landloc_fault_tests faults/fault_scenarios_test.cpp)
+target_link_libraries(landloc_fault_tests PRIVATE landloc_sim GTest::gtest GTest::gtest_main)
+target_compile_definitions(landloc_fault_tests PRIVATE LANDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(landloc_fault_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fault)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "eval/control_metrics.hpp"
@@ -42,12 +43,14 @@ std::optional<RunMetrics> measure(const sim::MissionResult& r, std::string* erro
   }
   RunMetrics m;
   const eval::TimeWindow w{r.circle_from_s, r.circle_to_s};
-  std::vector<eval::Trajectory> trajectories;
+  std::vector<eval::Trajectory> trajectories;  // the MDs that share the common window
   double sq = 0, samples = 0, c = 0, shift = 0;
   for (const auto& md : r.mds) {
-    trajectories.push_back(to_trajectory(md));
-    const auto l = eval::localization_rmse(trajectories.back(), w);
-    const auto cr = eval::control_rmse(trajectories.back(), w);
+    const eval::Trajectory t = to_trajectory(md);
+    if (!md.joined_late) trajectories.push_back(t);
+    const eval::TimeWindow own{md.eval_from_s, md.eval_to_s};
+    const auto l = eval::localization_rmse(t, own);
+    const auto cr = eval::control_rmse(t, own);
     if (!l || !cr) {
       *error = !l ? l.error() : cr.error();
       return std::nullopt;
@@ -56,11 +59,16 @@ std::optional<RunMetrics> measure(const sim::MissionResult& r, std::string* erro
     samples += static_cast<double>(l->samples);
     c += cr->rmse_3d_m / static_cast<double>(r.mds.size());
     shift += cr->shift.norm_m / static_cast<double>(r.mds.size());
+    for (size_t k = 0; k < t.t_s.size(); ++k) {
+      if (t.t_s[k] < own.begin_s || t.t_s[k] > own.end_s) continue;
+      const double e = (t.estimate_m[k] - t.truth_m[k]).norm();
+      m.max_error_m = std::isfinite(e) ? std::max(m.max_error_m, e) : std::numeric_limits<double>::infinity();
+    }
   }
   m.l_rmse_m = std::sqrt(sq / samples);
   m.c_rmse_m = c;
   m.shift_m = shift;
-  if (r.mds.size() >= 2) {
+  if (trajectories.size() >= 2) {
     const auto f = eval::relative_distance_error(trajectories, w);
     if (f) {
       m.relative_distance_pct = f->mean_relative_error_pct;
@@ -71,7 +79,9 @@ std::optional<RunMetrics> measure(const sim::MissionResult& r, std::string* erro
   m.round_period_s = period ? *period : 0.0;
   if (r.system == sim::System::AutomaticLanding || r.system == sim::System::SelfLocalizing) {
     std::vector<eval::AnchorLanding> a;
-    for (const auto& ad : r.ads) a.push_back({ad.landed, ad.announced});
+    for (const auto& ad : r.ads) {
+      if (!ad.failed) a.push_back({ad.landed, ad.announced});  // a dead AD announces nothing
+    }
     const auto le = eval::mean_landing_error_m(a);
     if (le) m.landing_error_m = *le;
   }
@@ -83,8 +93,11 @@ std::optional<RunMetrics> measure(const sim::MissionResult& r, std::string* erro
   for (const auto& md : r.mds) p += md.uwb_power_w / static_cast<double>(r.mds.size());
   m.md_power_w = p;
   if (r.system != sim::System::Lps) {
+    const auto live = static_cast<double>(std::count_if(r.ads.begin(), r.ads.end(), [](const auto& ad) { return !ad.failed; }));
     double q = 0;
-    for (const auto& ad : r.ads) q += ad.uwb_power_w / static_cast<double>(r.ads.size());
+    for (const auto& ad : r.ads) {
+      if (!ad.failed) q += ad.uwb_power_w / live;
+    }
     m.ad_power_w = q;
   }
   return m;
@@ -163,16 +176,24 @@ nlohmann::json summary_json(const sim::MissionResult& r, const RunMetrics& m) {
   j["asl_latency_s"] = m.asl_latency_s ? nlohmann::json(*m.asl_latency_s) : nlohmann::json(nullptr);
   j["md_uwb_power_w"] = m.md_power_w;
   j["ad_uwb_power_w"] = m.ad_power_w ? nlohmann::json(*m.ad_power_w) : nlohmann::json(nullptr);
+  j["max_error_m"] = m.max_error_m;
+  if (r.asl_ran) j["asl_leader"] = r.asl_leader;
   nlohmann::json ads = nlohmann::json::array();
   for (const auto& a : r.ads) {
     ads.push_back({{"target", {a.target.x(), a.target.y(), a.target.z()}},
                    {"landed", {a.landed.x(), a.landed.y(), a.landed.z()}},
                    {"announced", {a.announced.x(), a.announced.y(), a.announced.z()}},
-                   {"uwb_power_w", a.uwb_power_w}});
+                   {"uwb_power_w", a.uwb_power_w},
+                   {"failed", a.failed}});
   }
   j["anchors"] = ads;
   nlohmann::json mds = nlohmann::json::array();
-  for (const auto& md : r.mds) mds.push_back({{"ranges", md.ranges}, {"uwb_power_w", md.uwb_power_w}});
+  for (const auto& md : r.mds) {
+    mds.push_back({{"ranges", md.ranges},
+                   {"uwb_power_w", md.uwb_power_w},
+                   {"evaluation_window_s", {md.eval_from_s, md.eval_to_s}},
+                   {"joined_late", md.joined_late}});
+  }
   j["mission_drones_detail"] = mds;
   j["sim_seconds"] = r.sim_seconds;
   return j;

@@ -25,6 +25,7 @@ struct RunMetrics {
   std::optional<double> asl_ranging_s;
   double md_power_w = 0;
   std::optional<double> ad_power_w;       // not for the powered LPS anchors
+  double max_error_m = 0;                 // worst 3D estimate error of any MD in its window (divergence check)
 };
 
 // nullopt and `error` set when the mission failed or a metric could not be computed.

@@ -2,6 +2,7 @@
 // landloc: the paper's experiments in simulation.
 //   landloc run SCENARIO.yaml --out DIR      one mission: summary.json, md<j>.csv, ranges.csv
 //   landloc reproduce --out DIR              the paper's matrix, table, results.json, figures
+//   landloc faults DIR --out OUT             fault scenarios against their fault-free twins
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -17,6 +18,8 @@
 #include <vector>
 
 #include "apps/landloc/experiment.hpp"
+#include "apps/landloc/faults_command.hpp"
+#include "apps/landloc/parallel_runs.hpp"
 #include "apps/landloc/output_files.hpp"
 #include "eval/log_replay.hpp"
 #include "io/sim_log/sim_usd_log.hpp"
@@ -164,36 +167,31 @@ int reproduce_command(const std::string& out_dir, int repetitions, double circle
   }
   std::vector<std::optional<app::RunMetrics>> metrics(work.size());
   std::vector<std::string> errors(work.size());
-  std::atomic<size_t> next{0}, done{0};
+  std::atomic<size_t> done{0};
   std::mutex print;
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<sim::MdOutcome> figure_md;  // Fig. 6A: an automatic-landing MD, first repetition
-  const auto worker = [&] {
-    for (size_t k = next++; k < work.size(); k = next++) {
-      sim::MissionConfig c;
-      c.system = work[k].system;
-      c.mission_drones = work[k].n;
-      c.seed = 1 + static_cast<uint64_t>(work[k].rep);  // the same seeds for every system
-      c.circle_duration_s = circle_s;
-      const sim::MissionResult r = sim::run_mission(c);
-      metrics[k] = app::measure(r, &errors[k]);
-      const size_t d = ++done;
-      std::lock_guard<std::mutex> lock(print);
-      if (work[k].system == sim::System::AutomaticLanding && work[k].n == 4 && work[k].rep == 0 && !r.mds.empty()) {
-        figure_md = r.mds[0];  // the circle only, as in the paper's Fig. 6A
-        std::erase_if(figure_md->log, [&](const sim::DroneSample& x) { return x.t_s < r.circle_from_s || x.t_s > r.circle_to_s; });
-      }
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "\r[%2zu/%zu] %-17s N=%d rep %d: %s   (%.0f s)", d, work.size(), sim::to_string(work[k].system),
-                   work[k].n, work[k].rep + 1,
-                   metrics[k] ? ("l-RMSE " + std::to_string(metrics[k]->l_rmse_m).substr(0, 5) + " m").c_str()
-                              : ("FAILED: " + errors[k]).c_str(),
-                   el);
+  app::run_parallel(work.size(), jobs, [&](size_t k) {
+    sim::MissionConfig c;
+    c.system = work[k].system;
+    c.mission_drones = work[k].n;
+    c.seed = 1 + static_cast<uint64_t>(work[k].rep);  // the same seeds for every system
+    c.circle_duration_s = circle_s;
+    const sim::MissionResult r = sim::run_mission(c);
+    metrics[k] = app::measure(r, &errors[k]);
+    const size_t d = ++done;
+    std::lock_guard<std::mutex> lock(print);
+    if (work[k].system == sim::System::AutomaticLanding && work[k].n == 4 && work[k].rep == 0 && !r.mds.empty()) {
+      figure_md = r.mds[0];  // the circle only, as in the paper's Fig. 6A
+      std::erase_if(figure_md->log, [&](const sim::DroneSample& x) { return x.t_s < r.circle_from_s || x.t_s > r.circle_to_s; });
     }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 0; i < std::max(1, jobs); ++i) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "\r[%2zu/%zu] %-17s N=%d rep %d: %s   (%.0f s)", d, work.size(), sim::to_string(work[k].system),
+                 work[k].n, work[k].rep + 1,
+                 metrics[k] ? ("l-RMSE " + std::to_string(metrics[k]->l_rmse_m).substr(0, 5) + " m").c_str()
+                            : ("FAILED: " + errors[k]).c_str(),
+                 el);
+  });
   std::fprintf(stderr, "\n");
 
   nlohmann::json rows = nlohmann::json::array();
@@ -279,7 +277,15 @@ int main(int argc, char** argv) {
   replay->add_flag("--init-from-truth", init_from_truth, "start the EKF at the first mocap pose");
   replay->add_option("--out", out, "output directory")->required();
   replay->add_flag("--no-figures", no_figures, "skip the figure");
+  app::FaultsOptions faults;
+  faults.jobs = jobs;
+  auto* fc = app.add_subcommand("faults", "fault scenarios (a directory of YAML) against their fault-free twins");
+  fc->add_option("dir", faults.scenario_dir, "directory of fault scenarios (e.g. scenarios/faults)")->required();
+  fc->add_option("--out", faults.out_dir, "output directory (faults.json)")->required();
+  fc->add_option("--repetitions", faults.repetitions, "seeds per scenario (the file's seed, +1, …)");
+  fc->add_option("--jobs", faults.jobs, "missions run in parallel");
   CLI11_PARSE(app, argc, argv);
+  if (*fc) return app::faults_command(faults);
   if (*run) return run_command(scenario, out, usd_logs);
   if (*replay) return replay_command(log_path, anchors_path, tag_offset, init_from_truth, out, !no_figures);
   return reproduce_command(out, repetitions, circle_s, jobs, !no_figures);

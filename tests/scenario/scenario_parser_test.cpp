@@ -80,6 +80,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system: lps\nchannel:\n  nlos_probability: -0.1\n", "channel.nlos_probability", 3},
         BadCase{"system: lps\nchannel:\n  noise: 0.1\n", "channel.noise", 3},             // unknown channel key
         BadCase{"system: lps\nchannel: [1, 2]\n", "channel", 2},                          // list instead of map
+        BadCase{"system: lps\nfaults:\n  foreign_kind: noisy\n", "faults.foreign_kind", 3},   // unknown kind
+        BadCase{"system: lps\nfaults:\n  crystal_ppm_max: 500\n", "faults.crystal_ppm_max", 3},  // beyond any crystal
+        BadCase{"system: lps\nfaults:\n  ad_failure: {after_s: 3}\n", "faults.ad_failure.index", 3},  // which AD?
+        BadCase{"system: lps\nfaults:\n  ad_failure: 2\n", "faults.ad_failure", 3},          // not a map
+        BadCase{"system: ideal-landing\nfaults:\n  ad_failure: {index: 5}\n", "faults.ad_failure.index", 3},  // 4 ADs
+        BadCase{"system: lps\nfaults:\n  asl_leader_failure: yes please\n", "faults.asl_leader_failure", 3},
+        BadCase{"system: lps\nfaults:\n  asl_leader_failure: true\n", "faults.asl_leader_failure", 3},  // no ASL in LPS
+        BadCase{"system: lps\nmission_drones: 1\nfaults:\n  late_md_join_s: 5\n", "faults.late_md_join_s", 4},
         BadCase{"- system: lps\n", "map", 1},                                             // not a map at all
         BadCase{"system: lps\ncircle: {radius_m: 1.5\n", "YAML", 3}));  // broken YAML: where the parser stopped
 

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// `landloc faults DIR --out OUT`: every fault scenario (YAML) in DIR against its fault-free twin
+// (the same file with the default channel and no faults), on the same seeds; the degradation
+// table on stdout and OUT/faults.json.
+#pragma once
+
+#include <string>
+
+namespace landloc::app {
+
+struct FaultsOptions {
+  std::string scenario_dir;
+  std::string out_dir;
+  int repetitions = 3;  // seeds: the scenario's seed, +1, …
+  int jobs = 1;
+};
+
+// 0: every scenario ran (missions that stop with a reason are reported, not errors);
+// 2: bad input (no scenarios, a broken file, an unwritable output), with a message on stderr.
+int faults_command(const FaultsOptions& options);
+
+}  // namespace landloc::app

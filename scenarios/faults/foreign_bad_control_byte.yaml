@@ -1,0 +1,6 @@
+# Fault (issue 7): another UWB system's frames at 1 kHz (Poisson), control byte not ours.
+system: automatic-landing
+mission_drones: 4
+seed: 1
+circle: {radius_m: 1.5, height_m: 0.8, mean_speed_mps: 0.95, duration_s: 30}
+faults: {foreign_frames_hz: 1000, foreign_kind: bad-control-byte}

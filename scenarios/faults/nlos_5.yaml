@@ -1,0 +1,6 @@
+# Fault (issue 7): NLOS outliers on 5 % of ranges, each delayed by an exponential excess of mean 0.5 m (a body or a wall in the path).
+system: automatic-landing
+mission_drones: 4
+seed: 1
+circle: {radius_m: 1.5, height_m: 0.8, mean_speed_mps: 0.95, duration_s: 30}
+channel: {nlos_probability: 0.05, nlos_excess_mean_m: 0.5}
