@@ -11,6 +11,7 @@ add_library(landloc_eval STATIC
   formation_metrics.cpp
   onboard_metrics.cpp
   log_replay.cpp
+  range_residuals.cpp
 )
 target_include_directories(landloc_eval PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(landloc_eval PUBLIC Eigen3::Eigen landloc_core landloc_io)

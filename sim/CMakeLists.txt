@@ -7,6 +7,7 @@ add_library(landloc_sim STATIC
   uwb/dw1000_timing.cpp
   uwb/device_clock.cpp
   uwb/channel_model.cpp
+  uwb/flight_error.cpp
   uwb/energy_meter.cpp
   uwb/medium.cpp
   uwb/sim_radio.cpp

@@ -42,7 +42,8 @@ double normal_from_unit(double p) {
 }
 }  // namespace
 
-ChannelModel::ChannelModel(const ChannelParams& params, uint64_t seed) : params_(params), seed_(seed) {}
+ChannelModel::ChannelModel(const ChannelParams& params, uint64_t seed)
+    : params_(params), seed_(seed), flight_(params.flight, seed) {}
 
 double ChannelModel::link_bias_m(uint32_t a, uint32_t b) const {
   const uint64_t lo = std::min(a, b), hi = std::max(a, b);
@@ -77,7 +78,7 @@ ChannelSample ChannelModel::sample(uint32_t from, uint32_t to, const Eigen::Vect
   if (lost) return s;
   double excess = 0.0;
   s.nlos = nlos_at(from, to, t, &excess);
-  s.error_m = noise + link_bias_m(from, to) + excess;
+  s.error_m = noise + link_bias_m(from, to) + excess + flight_.at(from, to, p_from, p_to);
   // The error can only shorten the path down to zero: nothing arrives before it leaves.
   const double path = std::max(0.0, d + s.error_m);
   s.propagation_s = path / uwb::kSpeedOfLightAirMps;

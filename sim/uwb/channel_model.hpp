@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "sim/random.hpp"
+#include "sim/uwb/flight_error.hpp"
 #include "sim/sim_time.hpp"
 
 namespace landloc::sim {
@@ -36,6 +37,9 @@ struct ChannelParams {
   // Frame loss per reception. No loss figure can be derived from shared/data; 1 % is assumed.
   double packet_loss = 0.01;
   double max_range_m = 100.0;  // beyond it nothing arrives
+  // In flight: a slowly varying error per link while either end is airborne, from the UTIL
+  // flights' residuals (sim/uwb/flight_error.hpp has the derivation). σ 0 turns it off.
+  FlightErrorParams flight{};
   // Received power: log-distance, −88.6 dBm at 1 m (MILUV first-path power ≈ −96 dBm at 2.3 m
   // with exponent 2); NLOS lowers the first path by 6 dB (an NLOS indicator for later use).
   double power_at_1m_dbm = -88.6;
@@ -68,6 +72,7 @@ class ChannelModel {
   ChannelParams params_;
   uint64_t seed_;
   std::map<std::pair<uint32_t, uint32_t>, Rng> link_rng_;  // per directed link
+  FlightError flight_;
 };
 
 }  // namespace landloc::sim

@@ -22,6 +22,7 @@ inline ChannelParams ideal_channel() {
   p.link_bias_mean_m = 0.0;
   p.nlos_probability = 0.0;
   p.packet_loss = 0.0;
+  p.flight.sigma_m = 0.0;
   return p;
 }
 

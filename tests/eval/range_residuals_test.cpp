@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+// The in-flight ranging error of the real UTIL flights (size and time scale), the numbers that
+// sim/uwb/flight_error.hpp is built from; and the model reproducing that time scale.
+#include "eval/range_residuals.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "eval/log_replay.hpp"
+#include "io/usd_log_reader.hpp"
+#include "sim/random.hpp"
+#include "sim/uwb/flight_error.hpp"
+
+namespace landloc::eval {
+namespace {
+
+const std::string kUtil = std::string(LANDLOC_SHARED_DATA) + "/util/";
+const Eigen::Vector3d kTagOffset{-0.01245, 0.00127, 0.0908};  // shared/data/README §2
+const std::vector<double> kLags = {0.02, 0.5, 1.0, 2.0};
+
+ResidualSeries flight(const std::string& log) {
+  const auto read = io::read_usd_log_file(kUtil + log);
+  EXPECT_TRUE(read.ok()) << read.error.message;
+  std::map<int, Eigen::Vector3d> anchors;
+  std::string error;
+  EXPECT_TRUE(load_anchors_csv(kUtil + "surveys/anchors_0425.csv", &anchors, &error)) << error;
+  return range_residuals(read.log, anchors, kTagOffset);
+}
+
+void expect_flight_statistics(const ResidualSeries& s) {
+  ASSERT_TRUE(s.error.empty()) << s.error;
+  EXPECT_EQ(s.mode, "tdoa");
+  EXPECT_GT(s.samples.size(), 8000u);
+  const double sigma = robust_sigma(s, 0.5);
+  // ±4 ms around 20 ms; ±20 ms at the long lags (TDoA2's slots are periodic: a narrow window
+  // around 2 s can fall between them).
+  auto acf = residual_autocorrelation(s, {kLags[0]}, 0.004, 0.5);
+  const auto longer = residual_autocorrelation(s, {kLags[1], kLags[2], kLags[3]}, 0.02, 0.5);
+  acf.insert(acf.end(), longer.begin(), longer.end());
+  for (const auto& p : acf) {
+    ::testing::Test::RecordProperty("acf_" + std::to_string(p.lag_s).substr(0, 4), std::to_string(p.correlation));
+    EXPECT_GT(p.pairs, 100u) << "lag " << p.lag_s;
+  }
+  // Measured: σ 0.169 / 0.177 m; ρ 0.83 / 0.75 (20 ms), 0.46 / 0.42 (0.5 s), 0.22 / 0.22 (1 s),
+  // 0.01 / 0.11 (2 s); mean speed 0.54 / 0.55 m/s (TDoA3 / TDoA2).
+  EXPECT_NEAR(sigma, 0.173, 0.02);
+  EXPECT_GT(acf[0].correlation, 0.7);
+  EXPECT_NEAR(acf[1].correlation, 0.44, 0.08);
+  EXPECT_NEAR(acf[2].correlation, 0.22, 0.08);
+  EXPECT_LT(std::abs(acf[3].correlation), 0.2);
+  EXPECT_NEAR(s.mean_speed_mps, 0.545, 0.05);
+}
+
+TEST(FlightRangeError, Tdoa3FlightIsSlowlyVaryingNotWhite) { expect_flight_statistics(flight("tdoa3-flight-0425-traj13/0425-traj13")); }
+TEST(FlightRangeError, Tdoa2FlightIsSlowlyVaryingNotWhite) { expect_flight_statistics(flight("tdoa2-flight-0425-traj1/0425-traj1")); }
+
+TEST(FlightRangeError, StaticLogHasNoAirborneSamplesAndAClearErrorWithoutPose) {
+  const auto read = io::read_usd_log_file(kUtil + "twr-static-0607-log00/log00");
+  ASSERT_TRUE(read.ok());
+  std::map<int, Eigen::Vector3d> anchors;
+  std::string error;
+  ASSERT_TRUE(load_anchors_csv(kUtil + "surveys/anchors_0607.csv", &anchors, &error));
+  EXPECT_TRUE(range_residuals(read.log, anchors, kTagOffset).samples.empty());  // pose z < 0.3 m
+  const ResidualSeries all = range_residuals(read.log, anchors, kTagOffset, -1.0);
+  EXPECT_EQ(all.mode, "twr");
+  EXPECT_NEAR(robust_sigma(all, 0.5), 0.023, 0.005);  // data/README §7: debiased rσ 0.023 m
+  EXPECT_FALSE(range_residuals(io::UsdLog{}, anchors, kTagOffset).error.empty());
+}
+
+// The estimator itself on a known process: AR(1) with ρ per 10 ms gives ρ^k at lag k·10 ms.
+TEST(FlightRangeError, AutocorrelationOfAKnownProcess) {
+  ResidualSeries s;
+  sim::Rng rng(5);
+  double x = 0;
+  const double rho = std::exp(-0.01 / 0.5);  // τ = 0.5 s
+  for (int i = 0; i < 200000; ++i) {
+    x = rho * x + std::sqrt(1 - rho * rho) * 0.1 * rng.normal();
+    s.samples.push_back({i * 0.01, i % 2, x, 0.0});  // two keys, interleaved: each its own series
+  }
+  const auto acf = residual_autocorrelation(s, {0.02, 0.5, 2.0}, 0.004, 1.0);
+  EXPECT_NEAR(acf[0].correlation, std::exp(-0.02 / 0.5), 0.03);
+  EXPECT_NEAR(acf[1].correlation, std::exp(-1.0), 0.05);
+  EXPECT_NEAR(acf[2].correlation, std::exp(-4.0), 0.05);
+  EXPECT_NEAR(robust_sigma(s, 1.0), 0.1, 0.005);
+}
+
+// The simulator's in-flight error, flown at the flights' 0.54 m/s: its autocorrelation, scaled
+// by the 80 % of the variance it stands for, matches the data's at 0.5 s and 1 s.
+TEST(FlightRangeError, TheSimulatorsModelHasTheMeasuredTimeScale) {
+  sim::FlightError f(sim::FlightErrorParams{}, 3);
+  ResidualSeries s;
+  for (int link = 0; link < 40; ++link) {
+    for (int i = 0; i < 3000; ++i) {  // 30 s at 100 Hz along a straight line, 0.54 m/s
+      const double t = i * 0.01;
+      const Eigen::Vector3d tag(0.54 * t, 0.0, 1.0), anchor(0, 3, 0);
+      s.samples.push_back({t, link, f.at(static_cast<uint32_t>(link), 1000, tag, anchor), 0.54});
+    }
+  }
+  EXPECT_NEAR(robust_sigma(s, 1.0), 0.10, 0.015);
+  const auto acf = residual_autocorrelation(s, {0.5, 1.0}, 0.004, 1.0);
+  EXPECT_NEAR(0.8 * acf[0].correlation, 0.44, 0.08);
+  EXPECT_NEAR(0.8 * acf[1].correlation, 0.22, 0.08);
+  // On the ground (both ends below 0.3 m) there is none.
+  EXPECT_EQ(f.at(1, 2, {0, 0, 0.05}, {1, 1, 0.05}), 0.0);
+  // Hovering still: the error holds (a bias while nothing moves).
+  const double e1 = f.at(3, 4, {0, 0, 0.8}, {2, 0, 0.0});
+  EXPECT_EQ(f.at(3, 4, {0, 0, 0.8}, {2, 0, 0.0}), e1);
+}
+
+}  // namespace
+}  // namespace landloc::eval
