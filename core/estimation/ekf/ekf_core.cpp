@@ -31,8 +31,14 @@ constexpr float kMaxVelocityMps = 10.0f;
 
 }  // namespace
 
-void Ekf::reset(const Eigen::Vector3f& position, float yaw_rad, const Eigen::Vector3f& position_std_m) {
+template <int N>
+void EkfT<N>::reset(const Eigen::Vector3f& position, float yaw_rad, const Eigen::Vector3f& position_std_m) {
   x_ = NavState{};
+  for (int k = 0; k < kExtraStorage; ++k) {
+    extra_[k] = 0.0f;
+    extra_rw_[k] = 0.0f;
+    extra_on_[k] = false;
+  }
   x_.position = position;
   x_.attitude = Eigen::Quaternionf(Eigen::AngleAxisf(yaw_rad, Eigen::Vector3f::UnitZ()));
   P_.setZero();
@@ -43,11 +49,27 @@ void Ekf::reset(const Eigen::Vector3f& position, float yaw_rad, const Eigen::Vec
   }
 }
 
-void Ekf::predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only) {
+template <int N>
+void EkfT<N>::enable_extra(int index, float mean, float std, float random_walk_per_sqrt_s) {
+  if (index < kStateDim || index >= N) return;
+  const int k = index - kStateDim;
+  extra_[k] = mean;
+  extra_rw_[k] = random_walk_per_sqrt_s;
+  extra_on_[k] = true;
+  P_(index, index) = std * std;
+}
+
+template <int N>
+void EkfT<N>::predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only) {
   if (!(dt_s > 0.0f) || dt_s > 1.0f) return;  // no time passed, or a gap: nothing sane to do
   const Eigen::Matrix3f R = rotation();
   const Eigen::Vector3f& w = imu.gyro_rad_s;
   Eigen::Vector3f f = imu.accel_mps2;
+  if constexpr (kExtra >= 3) {
+    for (int i = 0; i < 3; ++i) {
+      if (extra_on_[i]) f[i] -= extra_[i];  // the accelerometer reads specific force + bias
+    }
+  }
   if (thrust_axis_only) f.head<2>().setZero();
   const Eigen::Vector3f g_body = R.transpose() * Eigen::Vector3f(0.0f, 0.0f, -kGravityMps2);
   const Eigen::Vector3f v = x_.velocity;
@@ -56,12 +78,18 @@ void Ekf::predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only) {
   //   ṗ = R v           → ∂/∂v = R,       ∂/∂δ = −R [v]×
   //   v̇ = f + Rᵀg − ω×v → ∂/∂v = −[ω]×,   ∂/∂δ = [Rᵀg]×
   //   δ̇ = −ω×δ          → ∂/∂δ = −[ω]×
-  StateMatrix F = StateMatrix::Identity();
-  F.block<3, 3>(kPx, kVx) = R * dt_s;
-  F.block<3, 3>(kPx, kDx) = -R * skew(v) * dt_s;
-  F.block<3, 3>(kVx, kVx) += -skew(w) * dt_s;
-  F.block<3, 3>(kVx, kDx) = skew(g_body) * dt_s;
-  F.block<3, 3>(kDx, kDx) += -skew(w) * dt_s;
+  //   v̇ = … − b_a        → ∂/∂b_a = −I (only the z column in the thrust-axis model)
+  Matrix F = Matrix::Identity();
+  F.template block<3, 3>(kPx, kVx) = R * dt_s;
+  F.template block<3, 3>(kPx, kDx) = -R * skew(v) * dt_s;
+  F.template block<3, 3>(kVx, kVx) += -skew(w) * dt_s;
+  F.template block<3, 3>(kVx, kDx) = skew(g_body) * dt_s;
+  F.template block<3, 3>(kDx, kDx) += -skew(w) * dt_s;
+  if constexpr (kExtra >= 3) {
+    for (int i = 0; i < 3; ++i) {
+      if (extra_on_[i] && !(thrust_axis_only && i < 2)) F(kVx + i, kBax + i) = -dt_s;
+    }
+  }
   P_ = F.lazyProduct(P_).eval().lazyProduct(F.transpose());
 
   // Mean propagation.
@@ -78,12 +106,17 @@ void Ekf::predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only) {
   const Eigen::Matrix3f Sigma = sigma2.asDiagonal();
   const float dt2 = dt_s * dt_s;
   const Eigen::Matrix3f Qpv = R * Sigma * (0.5f * dt2 * dt_s);
-  P_.block<3, 3>(kPx, kPx) += R * Sigma * R.transpose() * (0.25f * dt2 * dt2);
-  P_.block<3, 3>(kPx, kVx) += Qpv;
-  P_.block<3, 3>(kVx, kPx) += Qpv.transpose();
-  P_.block<3, 3>(kVx, kVx) += Sigma * dt2;
+  P_.template block<3, 3>(kPx, kPx) += R * Sigma * R.transpose() * (0.25f * dt2 * dt2);
+  P_.template block<3, 3>(kPx, kVx) += Qpv;
+  P_.template block<3, 3>(kVx, kPx) += Qpv.transpose();
+  P_.template block<3, 3>(kVx, kVx) += Sigma * dt2;
   const float att = noise_.gyro_rad_s * dt_s;
   for (int i = kDx; i <= kDz; ++i) P_(i, i) += att * att;
+  if constexpr (kExtra > 0) {
+    for (int k = 0; k < kExtra; ++k) {
+      if (extra_on_[k]) P_(kStateDim + k, kStateDim + k) += extra_rw_[k] * extra_rw_[k] * dt_s;  // random walk
+    }
+  }
 
   for (int i = 0; i < 3; ++i) {
     x_.position[i] = std::fmax(-kMaxPositionM, std::fmin(kMaxPositionM, x_.position[i]));
@@ -92,7 +125,19 @@ void Ekf::predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only) {
   bound_covariance();
 }
 
-FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* status, uint32_t now_us) {
+template <int N>
+FuseResult EkfT<N>::fuse(const ScalarMeasurement& m, float gate, SourceStatus* status, uint32_t now_us) {
+  if constexpr (N == kStateDim) {
+    return fuse(m, m.H, gate, status, now_us);
+  } else {
+    Row H = Row::Zero();
+    H.template head<kStateDim>() = m.H;
+    return fuse(m, H, gate, status, now_us);
+  }
+}
+
+template <int N>
+FuseResult EkfT<N>::fuse(const ScalarMeasurement& m, const Row& H, float gate, SourceStatus* status, uint32_t now_us) {
   SourceStatus scratch;
   SourceStatus& s = status != nullptr ? *status : scratch;
   s.fused = false;
@@ -100,8 +145,8 @@ FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* statu
     ++s.invalid_count;
     return FuseResult::Invalid;
   }
-  const Eigen::Matrix<float, kStateDim, 1> PHt = P_.lazyProduct(m.H.transpose());
-  const float S = m.H.dot(PHt.transpose()) + m.variance;
+  const Vector PHt = P_.lazyProduct(H.transpose());
+  const float S = H.dot(PHt.transpose()) + m.variance;
   const float y = m.observation - m.predicted;
   s.observation = m.observation;
   s.innovation = y;
@@ -111,13 +156,18 @@ FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* statu
     ++s.rejected_count;
     return FuseResult::Rejected;
   }
-  const StateVector K = PHt / S;
-  const StateVector dx = K * y;
-  x_.position += dx.segment<3>(kPx);
-  x_.velocity += dx.segment<3>(kVx);
-  x_.attitude_error += dx.segment<3>(kDx);
+  const Vector K = PHt / S;
+  const Vector dx = K * y;
+  x_.position += dx.template segment<3>(kPx);
+  x_.velocity += dx.template segment<3>(kVx);
+  x_.attitude_error += dx.template segment<3>(kDx);
+  if constexpr (kExtra > 0) {
+    for (int k = 0; k < kExtra; ++k) {
+      if (extra_on_[k]) extra_[k] += dx[kStateDim + k];
+    }
+  }
   // Joseph form: P = (I − K H) P (I − K H)ᵀ + K R Kᵀ, symmetric and positive by construction.
-  const StateMatrix IKH = StateMatrix::Identity() - K * m.H;
+  const Matrix IKH = Matrix::Identity() - K * H;
   P_ = IKH.lazyProduct(P_).eval().lazyProduct(IKH.transpose()) + (K * m.variance).lazyProduct(K.transpose());
   reset_attitude_error();
   bound_covariance();
@@ -127,31 +177,41 @@ FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* statu
   return FuseResult::Fused;
 }
 
-void Ekf::inflate_position(float std_m) {
+template <int N>
+void EkfT<N>::inflate_position(float std_m) {
   const float v = std_m * std_m;
   for (int i = kPx; i <= kPz; ++i) {
     if (P_(i, i) < v) P_(i, i) = v;
   }
 }
 
-void Ekf::reset_attitude_error() {
+template <int N>
+void EkfT<N>::reset_attitude_error() {
   const Eigen::Vector3f d = x_.attitude_error;
   if (d.squaredNorm() < 1e-20f) return;
   // Move the error into the reference quaternion; rotate the covariance with it
   // (G = I − [δ/2]× on the attitude block, Mueller et al. 2016).
   x_.attitude = (x_.attitude * small_rotation(d)).normalized();
-  StateMatrix G = StateMatrix::Identity();
-  G.block<3, 3>(kDx, kDx) -= 0.5f * skew(d);
+  Matrix G = Matrix::Identity();
+  G.template block<3, 3>(kDx, kDx) -= 0.5f * skew(d);
   P_ = G.lazyProduct(P_).eval().lazyProduct(G.transpose());
   x_.attitude_error.setZero();
 }
 
-void Ekf::bound_covariance() {
-  const StateMatrix sym = 0.5f * (P_ + P_.transpose());
+template <int N>
+void EkfT<N>::bound_covariance() {
+  const Matrix sym = 0.5f * (P_ + P_.transpose());
   P_ = sym;
-  for (int i = 0; i < kStateDim; ++i) {
-    for (int j = 0; j < kStateDim; ++j) {
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) {
       float& p = P_(i, j);
+      if constexpr (kExtra > 0) {
+        // A switched-off extra state keeps exactly zero covariance (no floor on its variance).
+        if ((i >= kStateDim && !extra_on_[i - kStateDim]) || (j >= kStateDim && !extra_on_[j - kStateDim])) {
+          p = 0.0f;
+          continue;
+        }
+      }
       if (!std::isfinite(p)) p = (i == j) ? noise_.max_variance : 0.0f;
       if (i == j) {
         p = std::fmax(noise_.min_variance, std::fmin(noise_.max_variance, p));
@@ -161,5 +221,8 @@ void Ekf::bound_covariance() {
     }
   }
 }
+
+template class EkfT<kStateDim>;
+template class EkfT<kAugmentedStateDim>;
 
 }  // namespace landloc::est

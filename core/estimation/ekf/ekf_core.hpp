@@ -25,12 +25,29 @@ struct ImuAverage {
 
 enum class FuseResult : uint8_t { Fused, Rejected, Invalid };
 
-class Ekf {
+// Optional states after the nine of the error state (EkfT<kAugmentedStateDim>): an accelerometer
+// bias (body, m/s², subtracted from the specific force) and one range bias per anchor id
+// 0…kMaxBiasAnchors−1 (m, added to a TWR range; a TDoA sees the difference of its two anchors').
+// Each is a random walk; a state that is not switched on keeps zero variance and value, so it
+// never moves and never moves anything else.
+inline constexpr int kMaxBiasAnchors = 8;
+enum ExtraStateIndex : int { kBax = kStateDim, kBay, kBaz, kRangeBias0 };
+inline constexpr int kAugmentedStateDim = kRangeBias0 + kMaxBiasAnchors;
+
+// N = kStateDim is the stock filter (Ekf); N = kAugmentedStateDim carries the bias states.
+template <int N>
+class EkfT {
  public:
-  explicit Ekf(const EkfNoise& noise = {}) : noise_(noise) { reset({0, 0, 0}, 0.0f, {1, 1, 1}); }
+  using Vector = Eigen::Matrix<float, N, 1>;
+  using Matrix = Eigen::Matrix<float, N, N>;
+  using Row = Eigen::Matrix<float, 1, N>;
+  static constexpr int kExtra = N - kStateDim;
+
+  explicit EkfT(const EkfNoise& noise = {}) : noise_(noise) { reset({0, 0, 0}, 0.0f, {1, 1, 1}); }
 
   // Level attitude at `yaw_rad`, at rest, with the given position standard deviations; the
   // attitude starts with σ 0.01 rad roll/pitch and 0.01 rad yaw, velocity with σ 0.01 m/s.
+  // Extra states: value 0, variance 0, switched off.
   void reset(const Eigen::Vector3f& position, float yaw_rad, const Eigen::Vector3f& position_std_m);
 
   // Propagate over dt with the mean IMU of that interval. `thrust_axis_only` is the Crazyflie's
@@ -39,9 +56,11 @@ class Ekf {
 
   // Gate: reject if innovation² > gate · (H P Hᵀ + R); gate ≤ 0 disables it.
   FuseResult fuse(const ScalarMeasurement& m, float gate, SourceStatus* status, uint32_t now_us);
+  // The same with a full-length row (H over the extra states too): `m.H` is ignored.
+  FuseResult fuse(const ScalarMeasurement& m, const Row& H, float gate, SourceStatus* status, uint32_t now_us);
 
   const NavState& state() const { return x_; }
-  const StateMatrix& covariance() const { return P_; }
+  const Matrix& covariance() const { return P_; }
   Eigen::Vector3f velocity_world() const { return x_.attitude * x_.velocity; }
   Eigen::Matrix3f rotation() const { return x_.attitude.toRotationMatrix(); }
   const EkfNoise& noise() const { return noise_; }
@@ -51,13 +70,29 @@ class Ekf {
   // For tests and offline tools: overwrite the state (the covariance stays).
   void set_state(const NavState& x) { x_ = x; }
 
+  // Extra state `index` (kBax…N−1): switch it on with a prior and a random walk (σ per √s).
+  void enable_extra(int index, float mean, float std, float random_walk_per_sqrt_s);
+  bool extra_enabled(int index) const { return index >= kStateDim && index < N && extra_on_[index - kStateDim]; }
+  float extra(int index) const { return extra_enabled(index) ? extra_[index - kStateDim] : 0.0f; }
+  Eigen::Vector3f accel_bias() const { return {extra(kBax), extra(kBay), extra(kBaz)}; }
+
  private:
   void reset_attitude_error();
   void bound_covariance();
 
   EkfNoise noise_;
   NavState x_;
-  StateMatrix P_;
+  Matrix P_;
+  // Extra states (unused for N = kStateDim: one dummy element).
+  static constexpr int kExtraStorage = kExtra > 0 ? kExtra : 1;
+  float extra_[kExtraStorage] = {};
+  float extra_rw_[kExtraStorage] = {};
+  bool extra_on_[kExtraStorage] = {};
 };
+
+using Ekf = EkfT<kStateDim>;
+using AugmentedEkf = EkfT<kAugmentedStateDim>;
+extern template class EkfT<kStateDim>;
+extern template class EkfT<kAugmentedStateDim>;
 
 }  // namespace landloc::est

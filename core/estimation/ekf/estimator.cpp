@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/estimation/ekf/mm_bias.hpp"
 #include "core/estimation/ekf/mm_flow.hpp"
 #include "core/estimation/ekf/mm_range.hpp"
 #include "core/estimation/ekf/mm_tdoa.hpp"
@@ -10,7 +11,36 @@
 
 namespace landloc::est {
 
-Estimator::Estimator(const EstimatorConfig& config) : config_(config), ekf_(config.noise) {}
+Estimator::Estimator(const EstimatorConfig& config)
+    : config_(config), augmented_(config.bias.accel || config.bias.range), ekf_(config.noise), aug_(config.noise) {
+  enable_bias_states();
+}
+
+void Estimator::enable_bias_states() {
+  const BiasStateConfig& b = config_.bias;
+  if (b.accel) {
+    for (int i = 0; i < 3; ++i) {
+      // Thrust-axis model: x, y of the specific force are not used, so neither is their bias.
+      if (config_.thrust_axis_only && i < 2) continue;
+      aug_.enable_extra(kBax + i, 0.0f, b.accel_std_mps2, b.accel_random_walk);
+    }
+  }
+  if (b.range) {
+    for (int k = 0; k < kMaxBiasAnchors; ++k) {
+      aug_.enable_extra(kRangeBias0 + k, b.range_prior_m, b.range_std_m, b.range_random_walk);
+    }
+  }
+}
+
+Eigen::Matrix3f Estimator::position_covariance() const {
+  if (augmented_) return aug_.covariance().block<3, 3>(kPx, kPx);
+  return ekf_.covariance().block<3, 3>(kPx, kPx);
+}
+
+float Estimator::range_bias(int anchor_id) const {
+  if (!augmented_ || anchor_id < 0 || anchor_id >= kMaxBiasAnchors) return 0.0f;
+  return aug_.extra(kRangeBias0 + anchor_id);
+}
 
 void Estimator::restart_clock() {
   gyro_sum_.setZero();
@@ -21,12 +51,22 @@ void Estimator::restart_clock() {
 }
 
 void Estimator::reset_known(const Eigen::Vector3f& position, float yaw_rad, float position_std_m) {
-  ekf_.reset(position, yaw_rad, Eigen::Vector3f::Constant(position_std_m));
+  if (augmented_) {
+    aug_.reset(position, yaw_rad, Eigen::Vector3f::Constant(position_std_m));
+    enable_bias_states();
+  } else {
+    ekf_.reset(position, yaw_rad, Eigen::Vector3f::Constant(position_std_m));
+  }
   restart_clock();
 }
 
 void Estimator::reset_unknown_xy(const Eigen::Vector3f& guess, float yaw_rad, float xy_std_m) {
-  ekf_.reset(guess, yaw_rad, Eigen::Vector3f(xy_std_m, xy_std_m, 0.01f));
+  if (augmented_) {
+    aug_.reset(guess, yaw_rad, Eigen::Vector3f(xy_std_m, xy_std_m, 0.01f));
+    enable_bias_states();
+  } else {
+    ekf_.reset(guess, yaw_rad, Eigen::Vector3f(xy_std_m, xy_std_m, 0.01f));
+  }
   restart_clock();
 }
 
@@ -52,7 +92,11 @@ void Estimator::flush_imu() {
   ImuAverage avg;
   avg.gyro_rad_s = gyro_sum_ / static_cast<float>(imu_count_);
   avg.accel_mps2 = accel_sum_ / static_cast<float>(imu_count_);
-  ekf_.predict(avg, static_cast<float>(elapsed) * 1e-6f, config_.thrust_axis_only);
+  if (augmented_) {
+    aug_.predict(avg, static_cast<float>(elapsed) * 1e-6f, config_.thrust_axis_only);
+  } else {
+    ekf_.predict(avg, static_cast<float>(elapsed) * 1e-6f, config_.thrust_axis_only);
+  }
   ++predictions_;
   gyro_sum_.setZero();
   accel_sum_.setZero();
@@ -72,24 +116,36 @@ float Estimator::gate(Source s) const {
 }
 
 FuseResult Estimator::add_scalar(Source source, const ScalarMeasurement& m, uint32_t t_us) {
+  if (augmented_) return aug_.fuse(m, gate(source), &status_[static_cast<int>(source)], t_us);
   return ekf_.fuse(m, gate(source), &status_[static_cast<int>(source)], t_us);
+}
+
+FuseResult Estimator::fuse_with_range_bias(Source source, ScalarMeasurement m, int id_plus, int id_minus,
+                                           uint32_t t_us) {
+  if (!augmented_) return add_scalar(source, m, t_us);
+  const AugmentedMeasurement a = with_range_bias(m, aug_, id_plus, id_minus);
+  return aug_.fuse(a.m, a.H, gate(source), &status_[static_cast<int>(source)], t_us);
 }
 
 FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
   if (config_.predict_before_update) flush_imu();
-  ScalarMeasurement s = range_model(ekf_.state(), m);
+  ScalarMeasurement s = range_model(state(), m);
   if (s.valid) {
     // ‖p − a‖ is far from linear over a position uncertainty comparable to the distance: its
     // curvature error is ≈ σ²/(2d), added to the noise so an uncertain filter takes small steps
     // (an unknown start otherwise overshoots into a wrong place and the gate locks it there).
-    const StateMatrix& P = ekf_.covariance();
+    const Eigen::Matrix3f P = position_covariance();
     const float curvature = (P(kPx, kPx) + P(kPy, kPy) + P(kPz, kPz)) / (2.0f * s.predicted);
     s.variance += curvature * curvature;
   }
-  const FuseResult r = add_scalar(Source::Range, s, t_us);
+  const FuseResult r = fuse_with_range_bias(Source::Range, s, m.anchor_id, -1, t_us);
   if (r == FuseResult::Rejected) {
     if (++range_rejections_in_a_row_ >= config_.range_rejections_before_reset) {
-      ekf_.inflate_position(config_.reacquire_std_m);
+      if (augmented_) {
+        aug_.inflate_position(config_.reacquire_std_m);
+      } else {
+        ekf_.inflate_position(config_.reacquire_std_m);
+      }
       range_rejections_in_a_row_ = 0;
       ++position_resets_;
     }
@@ -101,11 +157,20 @@ FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
 
 FuseResult Estimator::add_tdoa(const TdoaMeasurement& m, uint32_t t_us) {
   if (config_.predict_before_update) flush_imu();
-  ScalarMeasurement s = tdoa_model(ekf_.state(), m);
-  if (s.valid) {
+  ScalarMeasurement s = tdoa_model(state(), m);
+  float S = 0.0f, y = 0.0f;
+  if (s.valid && !augmented_) {
     const StateMatrix& P = ekf_.covariance();
-    const float S = s.H.dot((P * s.H.transpose()).transpose()) + s.variance;
-    const float y = s.observation - s.predicted;
+    S = s.H.dot((P * s.H.transpose()).transpose()) + s.variance;
+    y = s.observation - s.predicted;
+  } else if (s.valid) {
+    // The augmented filter: innovation and its variance over the full row (range-bias terms
+    // included when that state is on; zero otherwise).
+    const AugmentedMeasurement a = with_range_bias(s, aug_, m.id1, m.id0);
+    S = a.H.dot(aug_.covariance().lazyProduct(a.H.transpose()).transpose()) + s.variance;
+    y = a.m.observation - a.m.predicted;
+  }
+  if (s.valid) {
     const float k = config_.tdoa_huber_k;
     // The gate judges the raw innovation (add_scalar rejects it as it is); only what passes
     // is down-weighted.
@@ -116,18 +181,18 @@ FuseResult Estimator::add_tdoa(const TdoaMeasurement& m, uint32_t t_us) {
       s.variance = s.variance * ratio + (ratio - 1.0f) * (S - s.variance);
     }
   }
-  return add_scalar(Source::Tdoa, s, t_us);
+  return fuse_with_range_bias(Source::Tdoa, s, m.id1, m.id0, t_us);
 }
 
 FuseResult Estimator::add_tof(const TofMeasurement& m, uint32_t t_us) {
   if (config_.predict_before_update) flush_imu();
-  return add_scalar(Source::Tof, tof_model(ekf_.state(), m), t_us);
+  return add_scalar(Source::Tof, tof_model(state(), m), t_us);
 }
 
 FuseResult Estimator::add_flow(const FlowMeasurement& m, uint32_t t_us) {
   if (config_.predict_before_update) flush_imu();
-  const FuseResult x = add_scalar(Source::Flow, flow_model(ekf_.state(), m, last_gyro_, 0), t_us);
-  const FuseResult y = add_scalar(Source::Flow, flow_model(ekf_.state(), m, last_gyro_, 1), t_us);
+  const FuseResult x = add_scalar(Source::Flow, flow_model(state(), m, last_gyro_, 0), t_us);
+  const FuseResult y = add_scalar(Source::Flow, flow_model(state(), m, last_gyro_, 1), t_us);
   if (x == FuseResult::Fused || y == FuseResult::Fused) return FuseResult::Fused;
   return (x == FuseResult::Rejected || y == FuseResult::Rejected) ? FuseResult::Rejected : FuseResult::Invalid;
 }
@@ -143,7 +208,7 @@ FuseResult Estimator::add_at_rest(uint32_t t_us, float std_mps) {
     ScalarMeasurement m;
     m.H(kVx + axis) = 1.0f;
     m.observation = 0.0f;
-    m.predicted = ekf_.state().velocity[axis];
+    m.predicted = state().velocity[axis];
     m.variance = std_mps * std_mps;
     m.valid = true;
     if (add_scalar(Source::AtRest, m, t_us) == FuseResult::Fused) out = FuseResult::Fused;

@@ -14,6 +14,28 @@ namespace landloc::est {
 enum class Source : uint8_t { Range = 0, Flow, Tof, Tdoa, AtRest };
 inline constexpr int kSourceCount = 5;
 
+// Optional bias states (ekf_core.hpp, AugmentedEkf), off by default: with both off the stock
+// 9-state filter runs, bit for bit as before. Either one on runs the augmented filter instead.
+struct BiasStateConfig {
+  // Accelerometer bias (body): all three axes with the full-accelerometer model, only z with the
+  // thrust-axis model (x, y of the specific force are not used there, so their bias is not seen).
+  // σ 0.2 m/s² ≈ 20 mg, the order of a MEMS accelerometer's offset; the walk lets it follow
+  // temperature.
+  bool accel = false;
+  float accel_std_mps2 = 0.2f;
+  float accel_random_walk = 0.002f;  // m/s² per √s
+  // Range bias per anchor id (< kMaxBiasAnchors): z_twr = ‖p − a‖ + b_id, and for TDoA
+  // z = ‖p − a1‖ − ‖p − a0‖ + b_id1 − b_id0. A common offset (the LPS TWR ranges are 0.24–0.39 m
+  // short, data/README §7) belongs in the prior mean, from a calibration made elsewhere; σ 0.1 m
+  // is the per-anchor spread around it (log00's medians lie within 0.13 m of the static-LOS
+  // pairs' −0.26 m; the TDoA per-pair medians have σ 0.10–0.12 m, same section). The walk is
+  // slow: a static drone cannot tell a wandering bias from a wandering position.
+  bool range = false;
+  float range_prior_m = 0.0f;
+  float range_std_m = 0.1f;
+  float range_random_walk = 0.001f;  // m per √s
+};
+
 struct EstimatorConfig {
   EkfNoise noise{};
   uint32_t predict_period_us = 10000;  // 100 Hz prediction (REFERENCE.md §4)
@@ -35,6 +57,7 @@ struct EstimatorConfig {
   // source whose innovations keep failing; a gated filter otherwise stays wrong for ever).
   uint32_t range_rejections_before_reset = 40;
   float reacquire_std_m = 2.0f;
+  BiasStateConfig bias{};
 };
 
 class Estimator {
@@ -63,9 +86,20 @@ class Estimator {
   // Any scalar model (the door for later models), gated with that source's gate.
   FuseResult add_scalar(Source source, const ScalarMeasurement& m, uint32_t t_us);
 
+  // The stock 9-state filter; it is the running one unless a bias state is switched on
+  // (augmented(), then augmented_ekf() runs instead). state(), velocity_world(),
+  // position_covariance() answer for whichever runs.
   const Ekf& ekf() const { return ekf_; }
   Ekf& ekf() { return ekf_; }  // for offline tools and tests (e.g. a known initial velocity)
-  const NavState& state() const { return ekf_.state(); }
+  const NavState& state() const { return augmented_ ? aug_.state() : ekf_.state(); }
+  Eigen::Vector3f velocity_world() const { return augmented_ ? aug_.velocity_world() : ekf_.velocity_world(); }
+  Eigen::Matrix3f position_covariance() const;
+  bool augmented() const { return augmented_; }
+  const AugmentedEkf& augmented_ekf() const { return aug_; }
+  AugmentedEkf& augmented_ekf() { return aug_; }  // for offline tools and tests
+  // Estimated biases (0 when that state is off): accelerometer, body, m/s²; range, m.
+  Eigen::Vector3f accel_bias() const { return augmented_ ? aug_.accel_bias() : Eigen::Vector3f::Zero(); }
+  float range_bias(int anchor_id) const;
   const SourceStatus& status(Source s) const { return status_[static_cast<int>(s)]; }
   const EstimatorConfig& config() const { return config_; }
   uint32_t predictions() const { return predictions_; }
@@ -75,9 +109,15 @@ class Estimator {
   float gate(Source s) const;
   void restart_clock();
   void flush_imu();
+  void enable_bias_states();
+  // Fuse `m` with range-bias terms: + b_id_plus − b_id_minus (an id < 0 or ≥ kMaxBiasAnchors: no
+  // term). Without the range-bias state it is add_scalar.
+  FuseResult fuse_with_range_bias(Source source, ScalarMeasurement m, int id_plus, int id_minus, uint32_t t_us);
 
   EstimatorConfig config_;
+  bool augmented_ = false;
   Ekf ekf_;
+  AugmentedEkf aug_;
   SourceStatus status_[kSourceCount] = {};
   Eigen::Vector3f gyro_sum_ = Eigen::Vector3f::Zero();
   Eigen::Vector3f accel_sum_ = Eigen::Vector3f::Zero();

@@ -1,0 +1,195 @@
+// SPDX-License-Identifier: MIT
+// The optional bias states (AugmentedEkf, BiasStateConfig): their Jacobians against central
+// differences, that switched-off states change nothing, and that the estimated biases converge to
+// offsets injected into synthetic data.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/estimation/ekf/estimator.hpp"
+#include "core/estimation/ekf/mm_bias.hpp"
+#include "core/estimation/ekf/mm_range.hpp"
+#include "core/estimation/ekf/mm_tdoa.hpp"
+
+namespace landloc::est {
+namespace {
+
+NavState sample_state() {
+  NavState x;
+  x.position = {0.7f, -1.2f, 0.85f};
+  x.velocity = {0.6f, -0.4f, 0.1f};
+  x.attitude = Eigen::Quaternionf(Eigen::AngleAxisf(0.4f, Eigen::Vector3f(0.2f, -0.3f, 1.0f).normalized()));
+  return x;
+}
+
+// h over the augmented state: nav part perturbed like ekf_jacobian_test, bias part by value.
+void expect_augmented_jacobian(const std::function<ScalarMeasurement(const NavState&)>& model, int id_plus,
+                               int id_minus) {
+  AugmentedEkf f;
+  f.set_state(sample_state());
+  for (int k = 0; k < kMaxBiasAnchors; ++k) f.enable_extra(kRangeBias0 + k, -0.3f + 0.05f * k, 0.1f, 0.0f);
+  const AugmentedMeasurement a = with_range_bias(model(f.state()), f, id_plus, id_minus);
+  ASSERT_TRUE(a.m.valid);
+  const float e = 1e-3f;
+  for (int i = 0; i < kAugmentedStateDim; ++i) {
+    const auto h = [&](float d) {
+      AugmentedEkf g = f;
+      if (i < kStateDim) {
+        NavState x = f.state();
+        if (i < 3) {
+          x.position[i] += d;
+        } else if (i < 6) {
+          x.velocity[i - 3] += d;
+        } else {
+          Eigen::Vector3f axis = Eigen::Vector3f::Zero();
+          axis[i - 6] = 1.0f;
+          x.attitude = (x.attitude * Eigen::Quaternionf(Eigen::AngleAxisf(d, axis))).normalized();
+        }
+        g.set_state(x);
+      } else if (i >= kRangeBias0) {
+        g.enable_extra(i, f.extra(i) + d, 0.1f, 0.0f);
+      }
+      return with_range_bias(model(g.state()), g, id_plus, id_minus).m.predicted;
+    };
+    const float numeric = (h(e) - h(-e)) / (2 * e);
+    EXPECT_NEAR(a.H(i), numeric, 2e-3f * std::max(1.0f, std::abs(numeric))) << "state " << i;
+  }
+}
+
+TEST(EkfBiasJacobian, RangeWithBias) {
+  RangeMeasurement r;
+  r.anchor_m[0] = -2.0f;
+  r.anchor_m[1] = 2.0f;
+  r.anchor_m[2] = 0.17f;
+  expect_augmented_jacobian([&](const NavState& x) { return range_model(x, r); }, 3, -1);
+}
+
+TEST(EkfBiasJacobian, TdoaWithBias) {
+  TdoaMeasurement t;
+  t.anchor0_m[0] = -3.0f;
+  t.anchor0_m[1] = -4.0f;
+  t.anchor1_m[0] = 4.1f;
+  t.anchor1_m[2] = 3.2f;
+  expect_augmented_jacobian([&](const NavState& x) { return tdoa_model(x, t); }, 5, 2);
+}
+
+// The accelerometer-bias column of F (∂v⁺/∂b_a = −dt·I, full model; z only, thrust-axis model)
+// against a central difference of the mean propagation, and as it shows in P after one step.
+TEST(EkfBiasJacobian, AccelBiasInThePrediction) {
+  ImuAverage imu;
+  imu.gyro_rad_s = {0.2f, -0.1f, 0.3f};
+  imu.accel_mps2 = {0.4f, -0.3f, 9.9f};
+  const float dt = 0.01f, e = 1e-2f;
+  for (bool thrust_only : {false, true}) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const auto v_after = [&](float b) {
+        AugmentedEkf f;
+        f.set_state(sample_state());
+        f.enable_extra(kBax + axis, b, 0.1f, 0.0f);
+        f.predict(imu, dt, thrust_only);
+        return f.state().velocity;
+      };
+      const Eigen::Vector3f numeric = (v_after(0.3f + e) - v_after(0.3f - e)) / (2 * e);
+      const bool seen = !(thrust_only && axis < 2);
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(numeric[i], (i == axis && seen) ? -dt : 0.0f, 2e-4f) << "axis " << axis << " row " << i;
+      }
+      AugmentedEkf f;
+      f.set_state(sample_state());
+      f.enable_extra(kBax + axis, 0.3f, 0.1f, 0.0f);
+      f.predict(imu, dt, thrust_only);
+      EXPECT_NEAR(f.covariance()(kVx + axis, kBax + axis), seen ? -dt * 0.01f : 0.0f, 1e-7f);
+    }
+  }
+}
+
+TEST(EkfBias, SwitchedOffStatesStayZeroAndTheNavStateMatchesTheStockFilter) {
+  Ekf stock;
+  AugmentedEkf aug;
+  stock.reset({0.5f, 0.2f, 0.8f}, 0.3f, {0.1f, 0.1f, 0.1f});
+  aug.reset({0.5f, 0.2f, 0.8f}, 0.3f, {0.1f, 0.1f, 0.1f});
+  ImuAverage imu;
+  imu.gyro_rad_s = {0.05f, -0.02f, 0.1f};
+  imu.accel_mps2 = {0.1f, 0.05f, 9.85f};
+  RangeMeasurement r;
+  r.anchor_m[0] = 2.0f;
+  r.anchor_m[2] = 2.5f;
+  for (int k = 0; k < 200; ++k) {
+    stock.predict(imu, 0.01f);
+    aug.predict(imu, 0.01f);
+    r.distance_m = 2.9f + 0.001f * k;
+    stock.fuse(range_model(stock.state(), r), 16.0f, nullptr, 0);
+    aug.fuse(range_model(aug.state(), r), 16.0f, nullptr, 0);
+  }
+  EXPECT_LT((stock.state().position - aug.state().position).norm(), 1e-4f);
+  EXPECT_LT((stock.state().velocity - aug.state().velocity).norm(), 1e-4f);
+  for (int i = kStateDim; i < kAugmentedStateDim; ++i) {
+    EXPECT_EQ(aug.extra(i), 0.0f);
+    for (int j = 0; j < kAugmentedStateDim; ++j) EXPECT_EQ(aug.covariance()(i, j), 0.0f);
+  }
+}
+
+TEST(EkfBias, DefaultConfigurationRunsTheStockFilter) {
+  Estimator e;
+  EXPECT_FALSE(e.augmented());
+  EstimatorConfig c;
+  c.bias.range = true;
+  EXPECT_TRUE(Estimator(c).augmented());
+}
+
+// A drone flying a circle (level, yaw 0) among six LPS-like anchors: TWR ranges carrying a known
+// offset per anchor, an accelerometer with a known offset, ToF height. Full-accelerometer model
+// with both bias states: the estimates converge to the injected values.
+TEST(EkfBias, InjectedOffsetsAreRecovered) {
+  const Eigen::Vector3f anchors[6] = {{-3.0f, -4.0f, 0.2f}, {-3.2f, 3.8f, 2.9f}, {4.1f, -4.3f, 3.2f},
+                                      {-3.0f, -4.4f, 3.0f}, {4.1f, 3.9f, 3.1f},  {-3.2f, 3.3f, 0.2f}};
+  const float range_offset[6] = {-0.25f, -0.30f, -0.15f, -0.40f, -0.20f, -0.35f};
+  const Eigen::Vector3f accel_offset(0.15f, -0.10f, 0.20f);
+  EstimatorConfig c;
+  c.thrust_axis_only = false;
+  c.bias.accel = true;
+  c.bias.range = true;
+  c.bias.range_prior_m = -0.26f;  // a calibrated common offset; the per-anchor rest is estimated
+  Estimator e(c);
+  const float radius = 1.5f, height = 1.0f, omega = 2.0f * 3.14159265f / 10.0f;
+  const auto position = [&](float t) {
+    return Eigen::Vector3f(radius * std::cos(omega * t), radius * std::sin(omega * t), height);
+  };
+  e.reset_known(position(0.0f), 0.0f, 0.05f);
+  NavState x0 = e.augmented_ekf().state();
+  x0.velocity = {0.0f, radius * omega, 0.0f};  // start on the circle: the biases, not a transient
+  e.augmented_ekf().set_state(x0);
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.0f, 0.03f);
+  int next_anchor = 0;
+  for (uint32_t t_us = 1000; t_us <= 90000000u; t_us += 1000) {
+    const float t = static_cast<float>(t_us) * 1e-6f;
+    ImuSample imu;
+    const Eigen::Vector3f a = -omega * omega * (position(t) - Eigen::Vector3f(0, 0, height));
+    for (int k = 0; k < 3; ++k) imu.accel_mps2[k] = a[k] + (k == 2 ? kGravityMps2 : 0.0f) + accel_offset[k];
+    e.add_imu(imu, t_us);
+    if (t_us % 12500 == 0) {  // 80 Hz round robin, as log00's TWR
+      const int k = next_anchor;
+      next_anchor = (next_anchor + 1) % 6;
+      RangeMeasurement m;
+      for (int i = 0; i < 3; ++i) m.anchor_m[i] = anchors[k][i];
+      m.distance_m = (position(t) - anchors[k]).norm() + range_offset[k] + noise(rng);
+      m.std_m = 0.05f;
+      m.anchor_id = static_cast<uint8_t>(k);
+      e.add_range(m, t_us);
+    }
+    if (t_us % 40000 == 0) {
+      TofMeasurement m;
+      m.distance_m = height + noise(rng) * 0.1f;
+      m.std_m = 0.005f;
+      e.add_tof(m, t_us);
+    }
+  }
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(e.range_bias(k), range_offset[k], 0.05f) << "anchor " << k;
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(e.accel_bias()[k], accel_offset[k], 0.05f) << "axis " << k;
+  EXPECT_LT((e.state().position - position(90.0f)).norm(), 0.1f);
+}
+
+}  // namespace
+}  // namespace landloc::est
