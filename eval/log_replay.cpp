@@ -190,6 +190,8 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
           m.anchor1_m[k] = static_cast<float>(a1->second[k]);
         }
         m.distance_diff_m = static_cast<float>(v(2));
+        m.id0 = static_cast<uint8_t>(a0->first);  // the range-bias states need the anchors' ids
+        m.id1 = static_cast<uint8_t>(a1->first);
         m.std_m = cfg.tdoa_std_m;
         e.add_tdoa(m, t_us);
         break;
@@ -228,6 +230,12 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
     r.rmse_3d_m = std::sqrt(sq / n);
     r.rmse_xy_m = std::sqrt(sq_xy / n);
     r.rmse_z_m = std::sqrt(sq_z / n);
+  }
+  r.accel_bias_mps2 = e.accel_bias().cast<double>();
+  if (cfg.estimator.bias.range) {
+    for (const auto& [id, p] : cfg.anchors) {
+      if (id >= 0 && id < est::kMaxBiasAnchors) r.range_bias_m[id] = e.range_bias(id);
+    }
   }
   for (int s = 0; s < est::kSourceCount; ++s) {
     r.fused[s] = e.status(static_cast<est::Source>(s)).fused_count;

@@ -15,6 +15,11 @@
 
 namespace landloc::eval {
 
+// The LPS TWR offset measured on other recordings than these logs: the static-LOS anchor pairs'
+// TWR is 0.260 / 0.268 / 0.260 m short (data/README §7, distT1–3). The prior mean of the range-bias
+// states when the replay switches them on: calibrated there, evaluated on log00.
+inline constexpr float kLpsTwrOffsetM = -0.26f;
+
 struct ReplayConfig {
   std::map<int, Eigen::Vector3d> anchors;  // id → position (m), e.g. from util/surveys/anchors_*.csv
   // Tag antenna relative to the body origin, body frame (shared/data/README §2: UTIL's ESKF value).
@@ -60,6 +65,9 @@ struct ReplayResult {
   double rmse_3d_m = 0, rmse_xy_m = 0, rmse_z_m = 0;
   uint32_t fused[est::kSourceCount] = {}, rejected[est::kSourceCount] = {};
   bool had_truth = false;
+  // The estimator's bias states at the end of the log (est::BiasStateConfig; 0 when off).
+  Eigen::Vector3d accel_bias_mps2 = Eigen::Vector3d::Zero();
+  std::map<int, double> range_bias_m;  // anchor id → bias, for the anchors the log used
 };
 
 ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& config);

@@ -71,9 +71,24 @@ int run_command(const std::string& scenario_path, const std::string& out_dir, bo
   return 0;
 }
 
+struct ReplayFeatures {
+  bool accel_bias = false;  // estimated accelerometer bias state
+  bool range_bias = false;  // estimated per-anchor range bias states
+  bool full_accel = false;  // full-accelerometer motion model instead of the thrust-axis one
+  double range_bias_prior_m = eval::kLpsTwrOffsetM;  // prior mean of every range bias (calibrated elsewhere)
+  double range_bias_std_m = est::BiasStateConfig{}.range_std_m;
+  double range_bias_walk = est::BiasStateConfig{}.range_random_walk;
+};
+
 int replay_command(const std::string& log_path, const std::string& anchors_path, const std::string& tag_offset,
-                   bool init_from_truth, const std::string& out_dir, bool figures) {
+                   bool init_from_truth, const ReplayFeatures& features, const std::string& out_dir, bool figures) {
   eval::ReplayConfig cfg;
+  cfg.estimator.bias.accel = features.accel_bias;
+  cfg.estimator.bias.range = features.range_bias;
+  cfg.estimator.bias.range_prior_m = static_cast<float>(features.range_bias_prior_m);
+  cfg.estimator.bias.range_std_m = static_cast<float>(features.range_bias_std_m);
+  cfg.estimator.bias.range_random_walk = static_cast<float>(features.range_bias_walk);
+  if (features.full_accel) cfg.estimator.thrust_axis_only = false;
   std::string error;
   if (!eval::load_anchors_csv(anchors_path, &cfg.anchors, &error)) return fail(error);
   if (!tag_offset.empty()) {
@@ -93,6 +108,16 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
   j["log"] = log_path;
   j["mode"] = r.mode;
   j["init_from_truth"] = init_from_truth;
+  j["features"] = {{"accel_bias", features.accel_bias},
+                   {"range_bias", features.range_bias},
+                   {"range_bias_prior_m", features.range_bias ? nlohmann::json(features.range_bias_prior_m) : nlohmann::json()},
+                   {"range_bias_std_m", features.range_bias ? nlohmann::json(features.range_bias_std_m) : nlohmann::json()},
+                   {"range_bias_walk_m_per_sqrt_s", features.range_bias ? nlohmann::json(features.range_bias_walk) : nlohmann::json()},
+                   {"motion_model", cfg.estimator.thrust_axis_only ? "thrust_axis" : "full_accelerometer"}};
+  if (features.accel_bias) {
+    j["estimated_bias"]["accel_mps2"] = {r.accel_bias_mps2.x(), r.accel_bias_mps2.y(), r.accel_bias_mps2.z()};
+  }
+  for (const auto& [id, b] : r.range_bias_m) j["estimated_bias"]["range_m"][std::to_string(id)] = b;
   if (r.evaluated > 0) {
     j["rmse_m"] = {{"3d", r.rmse_3d_m}, {"xy", r.rmse_xy_m}, {"z", r.rmse_z_m}};
   } else {
@@ -275,6 +300,14 @@ int main(int argc, char** argv) {
   replay->add_option("--anchors", anchors_path, "anchor positions, CSV id,x,y,z (m)")->required();
   replay->add_option("--tag-offset", tag_offset, "tag antenna in the body frame, x,y,z (m)");
   replay->add_flag("--init-from-truth", init_from_truth, "start the EKF at the first mocap pose");
+  ReplayFeatures features;
+  replay->add_flag("--accel-bias", features.accel_bias, "estimate an accelerometer bias (z only with the thrust-axis model)");
+  replay->add_flag("--range-bias", features.range_bias, "estimate a range bias per anchor (TWR: +b, TDoA: +b1 - b0)");
+  replay->add_option("--range-bias-prior", features.range_bias_prior_m,
+                     "prior mean of each range bias, m (default -0.26: the LPS TWR offset of the static-LOS anchor pairs)");
+  replay->add_option("--range-bias-std", features.range_bias_std_m, "prior sigma of each range bias, m");
+  replay->add_option("--range-bias-walk", features.range_bias_walk, "random walk of each range bias, m per sqrt(s)");
+  replay->add_flag("--full-accel", features.full_accel, "full-accelerometer motion model instead of the thrust-axis one");
   replay->add_option("--out", out, "output directory")->required();
   replay->add_flag("--no-figures", no_figures, "skip the figure");
   app::FaultsOptions faults;
@@ -287,6 +320,6 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (*fc) return app::faults_command(faults);
   if (*run) return run_command(scenario, out, usd_logs);
-  if (*replay) return replay_command(log_path, anchors_path, tag_offset, init_from_truth, out, !no_figures);
+  if (*replay) return replay_command(log_path, anchors_path, tag_offset, init_from_truth, features, out, !no_figures);
   return reproduce_command(out, repetitions, circle_s, jobs, !no_figures);
 }
