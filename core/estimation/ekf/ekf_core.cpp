@@ -90,7 +90,17 @@ void EkfT<N>::predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only) 
       if (extra_on_[i] && !(thrust_axis_only && i < 2)) F(kVx + i, kBax + i) = -dt_s;
     }
   }
-  P_ = F.lazyProduct(P_).eval().lazyProduct(F.transpose());
+  if constexpr (N == kStateDim) {
+    P_ = F.lazyProduct(P_).eval().lazyProduct(F.transpose());
+  } else {
+    // Only the nine nav rows of F differ from I: the extra-extra block is unchanged, so form
+    // A = F_nav·P (9×N) and P⁺_nav,nav = A·F_navᵀ, P⁺_nav,extra = A_extra (a third of the dense cost).
+    const Eigen::Matrix<float, kStateDim, N> Fn = F.template topRows<kStateDim>();
+    const Eigen::Matrix<float, kStateDim, N> A = Fn.lazyProduct(P_);
+    P_.template topLeftCorner<kStateDim, kStateDim>() = A.lazyProduct(Fn.transpose());
+    P_.template topRightCorner<kStateDim, kExtra>() = A.template rightCols<kExtra>();
+    P_.template bottomLeftCorner<kExtra, kStateDim>() = A.template rightCols<kExtra>().transpose();
+  }
 
   // Mean propagation.
   const Eigen::Vector3f a_body = f + g_body - w.cross(v);
@@ -167,8 +177,16 @@ FuseResult EkfT<N>::fuse(const ScalarMeasurement& m, const Row& H, float gate, S
     }
   }
   // Joseph form: P = (I − K H) P (I − K H)ᵀ + K R Kᵀ, symmetric and positive by construction.
-  const Matrix IKH = Matrix::Identity() - K * H;
-  P_ = IKH.lazyProduct(P_).eval().lazyProduct(IKH.transpose()) + (K * m.variance).lazyProduct(K.transpose());
+  if constexpr (N == kStateDim) {
+    const Matrix IKH = Matrix::Identity() - K * H;
+    P_ = IKH.lazyProduct(P_).eval().lazyProduct(IKH.transpose()) + (K * m.variance).lazyProduct(K.transpose());
+  } else {
+    // The same Joseph form expanded for a scalar update (b = P Hᵀ, S = H b + R):
+    // P − K bᵀ − b Kᵀ + S K Kᵀ, O(N²) instead of two dense N³ products.
+    for (int i = 0; i < N; ++i) {
+      for (int j = 0; j < N; ++j) P_(i, j) += -K[i] * PHt[j] - PHt[i] * K[j] + S * K[i] * K[j];
+    }
+  }
   reset_attitude_error();
   bound_covariance();
   s.fused = true;
@@ -194,7 +212,16 @@ void EkfT<N>::reset_attitude_error() {
   x_.attitude = (x_.attitude * small_rotation(d)).normalized();
   Matrix G = Matrix::Identity();
   G.template block<3, 3>(kDx, kDx) -= 0.5f * skew(d);
-  P_ = G.lazyProduct(P_).eval().lazyProduct(G.transpose());
+  if constexpr (N == kStateDim) {
+    P_ = G.lazyProduct(P_).eval().lazyProduct(G.transpose());
+  } else {
+    // G differs from I only in the attitude block: rotate those three rows, then those columns.
+    const Eigen::Matrix3f Ga = G.template block<3, 3>(kDx, kDx);
+    const Eigen::Matrix<float, 3, N> rows = Ga.lazyProduct(P_.template middleRows<3>(kDx));
+    P_.template middleRows<3>(kDx) = rows;
+    const Eigen::Matrix<float, N, 3> cols = P_.template middleCols<3>(kDx).lazyProduct(Ga.transpose());
+    P_.template middleCols<3>(kDx) = cols;
+  }
   x_.attitude_error.setZero();
 }
 

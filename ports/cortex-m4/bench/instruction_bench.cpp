@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include "core/estimation/ekf/ekf_core.hpp"
+#include "core/estimation/ekf/mm_bias.hpp"
 #include "core/estimation/ekf/mm_flow.hpp"
 #include "core/estimation/ekf/mm_range.hpp"
 #include "core/estimation/ekf/mm_tof.hpp"
@@ -71,6 +72,16 @@ struct EkfCase {
   landloc::est::RangeMeasurement range;
   landloc::est::FlowMeasurement flow;
   landloc::est::TofMeasurement tof;
+  landloc::est::SourceStatus status;
+  int fused = 0;
+};
+
+// The same predict and range update with every optional bias state switched on (AugmentedEkf,
+// 9 + 3 accelerometer + 8 range-bias states): what BiasStateConfig costs when it is used.
+struct EkfBiasCase {
+  landloc::est::AugmentedEkf ekf;
+  landloc::est::ImuAverage imu;
+  landloc::est::RangeMeasurement range;
   landloc::est::SourceStatus status;
   int fused = 0;
 };
@@ -170,6 +181,24 @@ int landloc_run_checks(Report& r) {
     x.fused += x.ekf.fuse(tof_model(x.ekf.state(), x.tof), 100.0f, &x.status, 0) == FuseResult::Fused;
   }, &e);
   r.check(e.fused == 4, "every EKF update was fused (no early exit measured)");
+
+  static EkfBiasCase b;  // 20×20 covariance: 1.6 kB, static storage
+  b.ekf.reset(Eigen::Vector3f(0.5f, 0.2f, 0.8f), 0.1f, Eigen::Vector3f(0.1f, 0.1f, 0.1f));
+  for (int i = 0; i < 3; ++i) b.ekf.enable_extra(kBax + i, 0.0f, 0.2f, 0.002f);
+  for (int k = 0; k < kMaxBiasAnchors; ++k) b.ekf.enable_extra(kRangeBias0 + k, -0.26f, 0.1f, 0.001f);
+  b.imu = e.imu;
+  b.range = e.range;
+  b.range.anchor_id = 3;
+  measure(r, "ekf_bias_predict", [](void* c) {
+    EkfBiasCase& x = as<EkfBiasCase>(c);
+    x.ekf.predict(x.imu, 0.01f);
+  }, &b);
+  measure(r, "ekf_bias_update_range", [](void* c) {
+    EkfBiasCase& x = as<EkfBiasCase>(c);
+    const AugmentedMeasurement a = with_range_bias(range_model(x.ekf.state(), x.range), x.ekf, x.range.anchor_id, -1);
+    x.fused += x.ekf.fuse(a.m, a.H, 16.0f, &x.status, 0) == FuseResult::Fused;
+  }, &b);
+  r.check(b.fused == 1, "the bias-state range update was fused");
 
   static MdsCase m;
   const struct {
