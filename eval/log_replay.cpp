@@ -165,6 +165,9 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
         m.distance_m = static_cast<float>(v(0) * 1e-3);
         tof_height_m = m.distance_m;
         m.std_m = static_cast<float>(0.0025 * (1.0 + std::exp(2.92 * (m.distance_m - 2.5))));  // REFERENCE §4
+        // The estimate is the tag antenna, tag_offset_m.z above the body origin along body z: the
+        // same reading measured from there is longer by that much (along the ToF's axis).
+        if (cfg.tof_from_tag) m.distance_m += static_cast<float>(cfg.tag_offset_m.z());
         e.add_tof(m, t_us);
         break;
       }

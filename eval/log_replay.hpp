@@ -32,6 +32,9 @@ struct ReplayConfig {
   bool flow_swap_axes = true;
   float flow_x_sign = -1.0f, flow_y_sign = -1.0f;
   bool use_tof = true;
+  // The ToF reads from the deck below the body origin, the estimate is the tag antenna 0.09 m above
+  // it: add the tag's lever arm to each reading (off: the reading is taken as the tag's height).
+  bool tof_from_tag = false;
   float range_std_m = 0.25f;  // REFERENCE §4 stock TWR σ
   // TDoA σ: the logs' robust σ, 0.29 m (shared/data/README §7); the stock 0.15 m rejects far
   // more of the heavy tail (measured on 0425-traj13: 1 166 vs 568 rejections, xy 0.168 vs 0.162 m).

@@ -75,6 +75,7 @@ struct ReplayFeatures {
   bool accel_bias = false;  // estimated accelerometer bias state
   bool range_bias = false;  // estimated per-anchor range bias states
   bool full_accel = false;  // full-accelerometer motion model instead of the thrust-axis one
+  bool tof_from_tag = false;  // add the tag's lever arm to the ToF readings
   double range_bias_prior_m = eval::kLpsTwrOffsetM;  // prior mean of every range bias (calibrated elsewhere)
   double range_bias_std_m = est::BiasStateConfig{}.range_std_m;
   double range_bias_walk = est::BiasStateConfig{}.range_random_walk;
@@ -89,6 +90,7 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
   cfg.estimator.bias.range_std_m = static_cast<float>(features.range_bias_std_m);
   cfg.estimator.bias.range_random_walk = static_cast<float>(features.range_bias_walk);
   if (features.full_accel) cfg.estimator.thrust_axis_only = false;
+  cfg.tof_from_tag = features.tof_from_tag;
   std::string error;
   if (!eval::load_anchors_csv(anchors_path, &cfg.anchors, &error)) return fail(error);
   if (!tag_offset.empty()) {
@@ -113,6 +115,7 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
                    {"range_bias_prior_m", features.range_bias ? nlohmann::json(features.range_bias_prior_m) : nlohmann::json()},
                    {"range_bias_std_m", features.range_bias ? nlohmann::json(features.range_bias_std_m) : nlohmann::json()},
                    {"range_bias_walk_m_per_sqrt_s", features.range_bias ? nlohmann::json(features.range_bias_walk) : nlohmann::json()},
+                   {"tof_from_tag", features.tof_from_tag},
                    {"motion_model", cfg.estimator.thrust_axis_only ? "thrust_axis" : "full_accelerometer"}};
   if (features.accel_bias) {
     j["estimated_bias"]["accel_mps2"] = {r.accel_bias_mps2.x(), r.accel_bias_mps2.y(), r.accel_bias_mps2.z()};
@@ -307,6 +310,8 @@ int main(int argc, char** argv) {
                      "prior mean of each range bias, m (default -0.26: the LPS TWR offset of the static-LOS anchor pairs)");
   replay->add_option("--range-bias-std", features.range_bias_std_m, "prior sigma of each range bias, m");
   replay->add_option("--range-bias-walk", features.range_bias_walk, "random walk of each range bias, m per sqrt(s)");
+  replay->add_flag("--tof-lever-arm", features.tof_from_tag,
+                   "add the tag antenna's height above the body origin (--tag-offset z) to each ToF reading");
   replay->add_flag("--full-accel", features.full_accel, "full-accelerometer motion model instead of the thrust-axis one");
   replay->add_option("--out", out, "output directory")->required();
   replay->add_flag("--no-figures", no_figures, "skip the figure");

@@ -105,5 +105,23 @@ TEST(EvalReplayBias, AccelBiasKeepsTheFullAccelerometerModelFromDivergingButNotB
   EXPECT_GT(t2_bias.accel_bias_mps2.head<2>().norm(), 0.5);
 }
 
+// Not a bias state but the constant offset behind every z figure: the ToF reads from the deck, the
+// estimate is the tag antenna (tag_offset_m.z = 0.0908 m above the body origin, UTIL's value).
+TEST(EvalReplayBias, TofLeverArmRemovesMostOfTheHeightError) {
+  const auto on = [](ReplayConfig& c) { c.tof_from_tag = true; };
+  const ReplayResult t3 = replay(kTdoa3, on), t2 = replay(kTdoa2, on), l0 = replay(kLog00, on);
+  EXPECT_LT(t3.rmse_z_m, 0.06);   // measured 0.041 m (stock 0.131 m)
+  EXPECT_LT(t2.rmse_z_m, 0.06);   // measured 0.039 m (stock 0.129 m)
+  EXPECT_LT(l0.rmse_z_m, 0.09);   // measured 0.067 m (stock 0.157 m)
+  EXPECT_LT(t3.rmse_xy_m, 0.18);  // measured 0.167 m (stock 0.165 m)
+  EXPECT_LT(t2.rmse_xy_m, 0.15);  // measured 0.137 m (stock 0.131 m)
+  EXPECT_LT(l0.rmse_xy_m, 0.19);  // measured 0.175 m
+  const ReplayResult both = replay(kLog00, [](ReplayConfig& c) {
+    c.tof_from_tag = true;
+    range_bias(c);
+  });
+  EXPECT_LT(both.rmse_3d_m, 0.10);  // measured 0.081 m (stock 0.238 m)
+}
+
 }  // namespace
 }  // namespace landloc::eval
