@@ -186,8 +186,22 @@ TEST(EkfBias, InjectedOffsetsAreRecovered) {
       e.add_tof(m, t_us);
     }
   }
-  for (int k = 0; k < 6; ++k) EXPECT_NEAR(e.range_bias(k), range_offset[k], 0.05f) << "anchor " << k;
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(e.accel_bias()[k], accel_offset[k], 0.05f) << "axis " << k;
+  float worst_range = 0.0f;
+  for (int k = 0; k < 6; ++k) worst_range = std::fmax(worst_range, std::abs(e.range_bias(k) - range_offset[k]));
+  RecordProperty("worst_range_bias_error_m", std::to_string(worst_range));
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(e.range_bias(k), range_offset[k], 0.03f) << "anchor " << k;  // 0.005 m
+  // b_z is seen directly (measured error < 1 mm). A horizontal bias trades against roll/pitch
+  // (g·tilt looks like a bias when the drone never turns), so b_x, b_y alone are only partly
+  // recovered (0.109 / −0.081 for 0.15 / −0.10); what is observable is the specific force they
+  // leave in the world frame, R̂·(f − b̂), which must match the truth f − b.
+  const Eigen::Vector3f f = Eigen::Vector3f(0.0f, 0.0f, kGravityMps2) + accel_offset;  // level hover reading
+  const Eigen::Vector3f world_error = e.state().attitude * (f - e.accel_bias()) - (f - accel_offset);
+  RecordProperty("accel_bias", std::to_string(e.accel_bias().x()) + " " + std::to_string(e.accel_bias().y()) + " " +
+                                   std::to_string(e.accel_bias().z()));
+  RecordProperty("world_specific_force_error_mps2", std::to_string(world_error.norm()));
+  EXPECT_NEAR(e.accel_bias().z(), accel_offset.z(), 0.01f);
+  EXPECT_LT(world_error.norm(), 0.02f);
+  for (int k = 0; k < 2; ++k) EXPECT_NEAR(e.accel_bias()[k], accel_offset[k], 0.08f) << "axis " << k;
   EXPECT_LT((e.state().position - position(90.0f)).norm(), 0.1f);
 }
 
