@@ -19,6 +19,7 @@ inline constexpr int kSourceCount = 5;
 struct BiasStateConfig {
   // Accelerometer bias (body): all three axes with the full-accelerometer model, only z with the
   // thrust-axis model (x, y of the specific force are not used there, so their bias is not seen).
+  // b_x, b_y trade against roll/pitch (g·tilt looks like a bias) unless the drone turns.
   // σ 0.2 m/s² ≈ 20 mg, the order of a MEMS accelerometer's offset; the walk lets it follow
   // temperature.
   bool accel = false;
