@@ -28,7 +28,7 @@ void expect_augmented_jacobian(const std::function<ScalarMeasurement(const NavSt
                                int id_minus) {
   AugmentedEkf f;
   f.set_state(sample_state());
-  for (int k = 0; k < kMaxBiasAnchors; ++k) f.enable_extra(kRangeBias0 + k, -0.3f + 0.05f * k, 0.1f, 0.0f);
+  for (int k = 0; k < kMaxBiasAnchors; ++k) f.enable_extra(kRangeBias0 + k, -0.3f + 0.05f * static_cast<float>(k), 0.1f, 0.0f);
   const AugmentedMeasurement a = with_range_bias(model(f.state()), f, id_plus, id_minus);
   ASSERT_TRUE(a.m.valid);
   const float e = 1e-3f;
@@ -118,7 +118,7 @@ TEST(EkfBias, SwitchedOffStatesStayZeroAndTheNavStateMatchesTheStockFilter) {
   for (int k = 0; k < 200; ++k) {
     stock.predict(imu, 0.01f);
     aug.predict(imu, 0.01f);
-    r.distance_m = 2.9f + 0.001f * k;
+    r.distance_m = 2.9f + 0.001f * static_cast<float>(k);
     stock.fuse(range_model(stock.state(), r), 16.0f, nullptr, 0);
     aug.fuse(range_model(aug.state(), r), 16.0f, nullptr, 0);
   }
