@@ -3,8 +3,11 @@
 #   make CRAZYFLIE_BASE=/path/to/crazyflie-firmware          (from this folder or with make -C)
 #   make CRAZYFLIE_BASE=/path/to/crazyflie-firmware cload    (flash over Crazyradio, cfloader)
 # LANDLOC_ESTIMATOR=stock (default): ranges go to the firmware's EKF (estimatorEnqueueDistance).
-# LANDLOC_ESTIMATOR=oot: core's EKF as an out-of-tree estimator -- a placeholder, core's EKF does
-# not exist yet, so this stops with an error.
+# LANDLOC_ESTIMATOR=oot: core's EKF runs as the firmware's out-of-tree estimator
+#   (app-config-oot: CONFIG_ESTIMATOR_OOT=y; src/oot_estimator.cpp implements the hooks).
+# Switching between the two re-merges the fragment into build/.config (each fragment sets or
+# unsets CONFIG_ESTIMATOR_OOT explicitly).
+# LANDLOC_EIGEN: Eigen 3 headers for core/estimation (default /usr/include/eigen3, libeigen3-dev).
 
 LANDLOC_CF_DIR := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
 LANDLOC_ROOT := $(abspath $(LANDLOC_CF_DIR)/../..)
@@ -15,15 +18,21 @@ endif
 
 LANDLOC_ESTIMATOR ?= stock
 ifeq ($(LANDLOC_ESTIMATOR),oot)
-$(error LANDLOC_ESTIMATOR=oot: core's EKF (core/estimation/ekf) does not exist yet; only the stock EKF can be used today)
-else ifneq ($(LANDLOC_ESTIMATOR),stock)
+LANDLOC_APP_CONFIG := app-config-oot
+else ifeq ($(LANDLOC_ESTIMATOR),stock)
+LANDLOC_APP_CONFIG := app-config
+else
 $(error LANDLOC_ESTIMATOR must be stock or oot)
+endif
+LANDLOC_EIGEN ?= /usr/include/eigen3
+ifeq ($(wildcard $(LANDLOC_EIGEN)/Eigen/Core),)
+$(error Eigen headers not found in $(LANDLOC_EIGEN) (apt install libeigen3-dev, or set LANDLOC_EIGEN))
 endif
 
 # The firmware looks for Kbuild files in OOT (oot.mk defaults it to $(PWD), which make -C does not change).
 OOT := $(LANDLOC_CF_DIR)
-OOT_CONFIG := $(LANDLOC_CF_DIR)/app-config
+OOT_CONFIG := $(LANDLOC_CF_DIR)/$(LANDLOC_APP_CONFIG)
 OOT_USES_CXX := 1
-EXTRA_CFLAGS += -I$(LANDLOC_ROOT) -I$(LANDLOC_CF_DIR) -I$(LANDLOC_CF_DIR)/src
+EXTRA_CFLAGS += -I$(LANDLOC_ROOT) -I$(LANDLOC_CF_DIR) -I$(LANDLOC_CF_DIR)/src -isystem $(LANDLOC_EIGEN)
 
 include $(CRAZYFLIE_BASE)/tools/make/oot.mk

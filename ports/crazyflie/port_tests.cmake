@@ -2,11 +2,15 @@
 # ports/crazyflie checks, include()d from tests/CMakeLists.txt of the host build.
 set(LANDLOC_CF_DIR ${PROJECT_SOURCE_DIR}/ports/crazyflie)
 
-# 1. Cross-compile the app + core/uwb with the firmware's flags against cf_api/firmware_api.h and
-#    check its symbols (skipped with a NOTICE when arm-none-eabi-g++ is missing).
+# 1. Cross-compile the app + the core/ it runs with the firmware's flags against
+#    cf_api/firmware_api.h and check its symbols, once per estimator option (stock EKF, core's EKF
+#    as the out-of-tree estimator); skipped with a NOTICE when arm-none-eabi-g++ is missing.
 add_test(NAME crazyflie_port_cross_compiles
-         COMMAND ${LANDLOC_CF_DIR}/ci/check_port.sh ${CMAKE_BINARY_DIR}/crazyflie-port)
-set_tests_properties(crazyflie_port_cross_compiles PROPERTIES LABELS mcu SKIP_RETURN_CODE 77 TIMEOUT 600)
+         COMMAND ${LANDLOC_CF_DIR}/ci/check_port.sh ${CMAKE_BINARY_DIR}/crazyflie-port stock)
+add_test(NAME crazyflie_port_cross_compiles_oot
+         COMMAND ${LANDLOC_CF_DIR}/ci/check_port.sh ${CMAKE_BINARY_DIR}/crazyflie-port-oot oot)
+set_tests_properties(crazyflie_port_cross_compiles crazyflie_port_cross_compiles_oot
+                     PROPERTIES LABELS mcu SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # 2. Host unit tests of the port's logic: the real port sources against fakes of the declared
 #    firmware functions (tests/fake_firmware.cpp).
@@ -17,11 +21,14 @@ add_executable(landloc_crazyflie_port_tests
   ${LANDLOC_CF_DIR}/src/estimator_sink.cpp
   ${LANDLOC_CF_DIR}/src/flight_sequence.cpp
   ${LANDLOC_CF_DIR}/src/loco_algorithm.cpp
+  ${LANDLOC_CF_DIR}/src/oot_estimator.cpp
   ${LANDLOC_CF_DIR}/tests/fake_firmware.cpp)
 file(GLOB LANDLOC_CF_TESTS CONFIGURE_DEPENDS ${LANDLOC_CF_DIR}/tests/*_test.cpp)
 target_sources(landloc_crazyflie_port_tests PRIVATE ${LANDLOC_CF_TESTS})
 target_include_directories(landloc_crazyflie_port_tests PRIVATE ${LANDLOC_CF_DIR} ${LANDLOC_CF_DIR}/src ${LANDLOC_CF_DIR}/tests)
-target_compile_definitions(landloc_crazyflie_port_tests PRIVATE LANDLOC_CF_API_ONLY)
+# The OOT estimator build's code is a superset of the stock one's (oot_estimator.cpp only adds):
+# the host tests build that one, so the hooks are tested too.
+target_compile_definitions(landloc_crazyflie_port_tests PRIVATE LANDLOC_CF_API_ONLY CONFIG_ESTIMATOR_OOT=1)
 # firmware_api.h mirrors the firmware's C types (anonymous structs in unions): GNU C++, not ISO.
 target_compile_options(landloc_crazyflie_port_tests PRIVATE -Wno-pedantic)
 target_link_libraries(landloc_crazyflie_port_tests PRIVATE landloc_core GTest::gtest_main)

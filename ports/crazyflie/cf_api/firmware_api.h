@@ -2,7 +2,7 @@
  *
  * The crazyflie-firmware API that the landloc port uses: exactly the functions, variables and
  * types it references, each under the firmware header that declares it, with the signatures of
- * crazyflie-firmware master (checked 2026-08, bitcraze/crazyflie-firmware 2a18fc29, vendor
+ * crazyflie-firmware master (checked 2026-08 and again 2026-12, bitcraze/crazyflie-firmware 2a18fc29, vendor
  * libdw1000 c472ae93, FreeRTOS-Kernel 3604527e as that tree pins them).
  *
  * Two uses:
@@ -60,7 +60,24 @@ typedef union dwTime_u {
 #define NO_SUB 0x00
 #define SYS_STATUS 0x0F
 
+/* src/hal/interface/imu_types.h */
+typedef union {
+  struct {
+    float x;
+    float y;
+    float z;
+  };
+  float axis[3];
+} Axis3f;
+
 /* src/modules/interface/stabilizer_types.h */
+typedef uint32_t stabilizerStep_t; /* stabilizer loop runs, 1000 Hz */
+typedef struct attitude_s {
+  uint32_t timestamp;
+  float roll;
+  float pitch;
+  float yaw;
+} attitude_t;
 struct vec3_s {
   uint32_t timestamp;
   float x;
@@ -68,6 +85,24 @@ struct vec3_s {
   float z;
 };
 typedef struct vec3_s point_t;
+typedef struct vec3_s velocity_t;
+typedef struct vec3_s acc_t;
+typedef struct quaternion_s {
+  union {
+    struct {
+      float q0;
+      float q1;
+      float q2;
+      float q3;
+    };
+    struct {
+      float x;
+      float y;
+      float z;
+      float w;
+    };
+  };
+} quaternion_t;
 typedef struct distanceMeasurement_s {
   union {
     struct {
@@ -81,10 +116,42 @@ typedef struct distanceMeasurement_s {
   float distance;
   float stdDev;
 } distanceMeasurement_t;
+typedef struct state_s {
+  attitude_t attitude; /* deg, legacy CF2 body frame: pitch inverted */
+  quaternion_t attitudeQuaternion;
+  point_t position; /* m */
+  velocity_t velocity; /* m/s, world */
+  acc_t acc; /* Gs, world, z without gravity */
+} state_t;
+typedef struct flowMeasurement_s {
+  uint32_t timestamp;
+  union {
+    struct {
+      float dpixelx;
+      float dpixely;
+    };
+    float dpixel[2];
+  };
+  float stdDevX;
+  float stdDevY;
+  float dt;
+} flowMeasurement_t;
+typedef struct tofMeasurement_s {
+  uint32_t timestamp;
+  float distance;
+  float stdDev;
+} tofMeasurement_t;
+typedef struct {
+  Axis3f gyro; /* deg/s */
+} gyroscopeMeasurement_t;
+typedef struct {
+  Axis3f acc; /* Gs */
+} accelerationMeasurement_t;
 
 /* src/modules/interface/estimator/estimator.h. REDUCED: the firmware's measurement_t union has
- * one member per measurement type; only `distance` is declared here, because the port only
- * writes that one through estimatorEnqueueDistance(). Nothing built against this header runs. */
+ * one member per measurement type; only those the port reads or writes are declared here (the
+ * union is therefore smaller than the firmware's; nothing built against this header runs on a
+ * drone, and the firmware build takes the real one). */
 typedef enum {
   MeasurementTypeTDOA,
   MeasurementTypePosition,
@@ -103,8 +170,15 @@ typedef struct {
   MeasurementType type;
   union {
     distanceMeasurement_t distance;
+    tofMeasurement_t tof;
+    flowMeasurement_t flow;
+    gyroscopeMeasurement_t gyroscope;
+    accelerationMeasurement_t acceleration;
   } data;
 } measurement_t;
+
+/* src/modules/interface/log.h */
+typedef uint16_t logVarId_t;
 
 /* src/deck/drivers/interface/locodeck.h */
 typedef enum uwbEvent_e {
@@ -187,6 +261,23 @@ extern uwbAlgorithm_t uwbTwrTagAlgorithm;
 
 /* src/modules/interface/estimator/estimator.h (called through estimatorEnqueueDistance) */
 void estimatorEnqueue(const measurement_t* measurement);
+
+/* src/modules/interface/log.h: an anchor-drone reads its landed position from stateEstimate.* */
+logVarId_t logGetVarId(const char* group, const char* name);
+float logGetFloat(logVarId_t varid);
+
+#if defined(CONFIG_ESTIMATOR_OOT)
+/* Only the out-of-tree estimator build (CONFIG_ESTIMATOR_OOT, src/modules/src/Kconfig) uses these. */
+/* src/modules/interface/estimator/estimator.h: the queue every sensor driver fills */
+bool estimatorDequeue(measurement_t* measurement);
+/* src/modules/interface/supervisor.h */
+bool supervisorIsFlying(void);
+/* src/modules/interface/estimator/estimator.h: the out-of-tree estimator hooks, DEFINED by the
+ * port (src/oot_estimator.cpp); estimator.c calls them from stateEstimatorInit / stateEstimator. */
+void estimatorOutOfTreeInit(void);
+bool estimatorOutOfTreeTest(void);
+void estimatorOutOfTree(state_t* state, const stabilizerStep_t stabilizerStep);
+#endif
 
 /* src/modules/interface/crtp_commander_high_level.h */
 int crtpCommanderHighLevelTakeoff(const float absoluteHeight_m, const float duration_s);

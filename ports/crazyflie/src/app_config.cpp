@@ -1,22 +1,25 @@
 // SPDX-License-Identifier: MIT
 #include "app_config.hpp"
 
+#include "core/swarm/swarm_messages.hpp"
 #include "core/uwb/frame.hpp"
 
 namespace landloc::cf {
 
 AppConfig app_config_from(const landloc_params_t& p) {
   AppConfig c;
-  c.role = p.role == static_cast<uint8_t>(UwbRole::Anchor) ? UwbRole::Anchor : UwbRole::Tag;
+  c.role = p.role == static_cast<uint8_t>(SwarmRole::AnchorDrone) ? SwarmRole::AnchorDrone : SwarmRole::MissionDrone;
   c.id = p.id == uwb::kBroadcastId ? static_cast<uint8_t>(uwb::kBroadcastId - 1) : p.id;
-  c.first_peer = p.firstPeer;
-  c.peer_count = p.peers;
-  c.poll_period_ms = p.periodMs < kMinPollPeriodMs ? kMinPollPeriodMs : p.periodMs;
-  c.method = p.method < uwb::kTwrMethodCount ? static_cast<uwb::TwrMethod>(p.method) : uwb::TwrMethod::DoubleSided3;
-  c.position_m[0] = p.x;
-  c.position_m[1] = p.y;
-  c.position_m[2] = p.z;
-  c.range_std_dev_m = p.stdDev > 0.0f ? p.stdDev : 0.25f;
+  c.anchors = p.anchors == 0 ? 1 : (p.anchors > swarm::kMaxAnchors ? swarm::kMaxAnchors : p.anchors);
+  c.mission_drones = p.mds == 0 ? 1 : (p.mds > 64 ? 64 : p.mds);  // core: MD ids span first_md_id + 0..63
+  c.first_ad_id = p.firstAd;
+  c.first_md_id = p.firstMd;
+  // An AD's index must be one of the swarm's: otherwise it would poll outside every slot.
+  if (c.role == SwarmRole::AnchorDrone && (c.id < c.first_ad_id || c.ad_index() >= c.anchors)) {
+    c.id = c.first_ad_id;
+  }
+  c.slot_us = p.slotUs < kMinSlotUs ? kMinSlotUs : p.slotUs;
+  c.range_std_dev_m = p.stdDev > 0.0f ? p.stdDev : 0.10f;
   c.radio.tx_antenna_delay_ticks = p.antDelay;
   c.radio.rx_antenna_delay_ticks = p.antDelay;
   return c;

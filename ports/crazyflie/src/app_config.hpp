@@ -1,17 +1,25 @@
 // SPDX-License-Identifier: MIT
-// The "landloc" parameters turned into the stack's and the flight's configuration, with
-// out-of-range values replaced by safe ones.
+// The "landloc" parameters turned into the stack's, the flight's and the estimator's
+// configuration, with out-of-range values replaced by safe ones.
 #pragma once
 
+#include "c/landloc_params.h"
 #include "flight_sequence.hpp"
 #include "loco_algorithm.hpp"
-#include "c/landloc_params.h"
 
 namespace landloc::cf {
 
-inline constexpr uint16_t kMinPollPeriodMs = 3;  // one 4-way DS-TWR takes < 3 ms (README figures)
+inline constexpr uint32_t kMinSlotUs = 2500;  // one DS-TWR 3-way exchange lasts ≈ 2 ms (reply 850 uus ×2 + frames)
 
 AppConfig app_config_from(const landloc_params_t& p);
 FlightPlan flight_plan_from(const landloc_params_t& p);
+
+// The app task's 20 ms step (app_main.cpp), for the host tests: the role supervisor's inputs
+// from the parameters, the algorithm and the estimator's position; its commands executed
+// through the high-level commander and its serve/stop requests handed to the algorithm.
+SupervisorInputs supervisor_inputs(const landloc_params_t& p, const LocoAlgorithm& algo, uint32_t t_ms,
+                                   const float estimate_m[3]);
+void app_step(RoleSupervisor& supervisor, LocoAlgorithm& algo, const landloc_params_t& p, uint32_t t_ms,
+              const float estimate_m[3]);
 
 }  // namespace landloc::cf

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The out-of-tree app: core's USL stack running as the Loco deck's algorithm, the flight task,
+// The out-of-tree app: core/swarm's anchor-drone / mission-drone roles running as the Loco deck's
+// algorithm, the flight task that flies them through the high-level commander,
 // and the glue between them and the firmware.
 //
 // How the stack gets the DW1000. crazyflie-firmware's Loco deck driver owns the chip and runs
@@ -33,12 +34,15 @@ static_assert(MAX_TIMEOUT == kWaitForeverMs, "locodeck.h MAX_TIMEOUT");
 // Constant-initialized (trivial or constexpr default constructors): no global constructor runs
 // on the Crazyflie, and none is needed. ci/check_port.sh rejects any .init_array entry.
 LocoAlgorithm g_algorithm;
-StockEkfSink g_sink;
-FlightSequence g_flight;
+QueueRangeSink g_sink;
+RoleSupervisor g_supervisor;
 
 constexpr uint16_t kAppStackWords = 300;  // the flight loop only
 constexpr UBaseType_t kAppPriority = 1;   // as CONFIG_APP_PRIORITY's default
 constexpr TickType_t kFlightLoopTicks = 20;  // 20 ms at the firmware's 1 kHz tick
+// An MD takes off once every anchor has delivered this many ranges (≈ 1 s of rounds at 48 ms
+// with 4 MDs: the simulator's MDs converge on the ground within 2 s, sim/mission.cpp).
+constexpr uint32_t kConvergedRanges = 20;
 
 uint64_t clock_us() { return usecTimestamp(); }
 
@@ -55,15 +59,62 @@ void run(const FlightStep& s) {
   }
 }
 
+// The position the Crazyflie's estimator (stock or out-of-tree) holds: stabilizer.c logs it as
+// stateEstimate.x/y/z whichever estimator runs.
+struct EstimateReader {
+  logVarId_t id[3] = {0, 0, 0};
+  void open() {
+    id[0] = logGetVarId("stateEstimate", "x");
+    id[1] = logGetVarId("stateEstimate", "y");
+    id[2] = logGetVarId("stateEstimate", "z");
+  }
+  void read(float out_m[3]) const {
+    for (int i = 0; i < 3; ++i) out_m[i] = logGetFloat(id[i]);
+  }
+};
+
+}  // namespace
+
+SupervisorInputs supervisor_inputs(const landloc_params_t& p, const LocoAlgorithm& algo, uint32_t t_ms,
+                                   const float estimate_m[3]) {
+  SupervisorInputs in;
+  in.now_ms = t_ms;
+  in.anchor = p.role == static_cast<uint8_t>(SwarmRole::AnchorDrone);
+  in.fly = p.fly != 0;
+  in.serve = p.serve != 0;
+  in.serving = algo.serving();
+  in.ranging_converged = algo.ranging_converged(kConvergedRanges);
+  in.position_from_params = p.posSrc == 1;
+  for (int i = 0; i < 3; ++i) in.estimate_m[i] = estimate_m[i];
+  in.param_position_m[0] = p.x;
+  in.param_position_m[1] = p.y;
+  in.param_position_m[2] = p.z;
+  in.plan = flight_plan_from(p);
+  return in;
+}
+
+void app_step(RoleSupervisor& supervisor, LocoAlgorithm& algo, const landloc_params_t& p, uint32_t t_ms,
+              const float estimate_m[3]) {
+  const SupervisorOutput out = supervisor.step(supervisor_inputs(p, algo, t_ms, estimate_m));
+  run(out.step);
+  if (out.request == ServeRequest::Serve) algo.request_serve(out.position_m);
+  if (out.request == ServeRequest::Stop) algo.request_stop();
+}
+
+namespace {
 void app_task(void*) {
   systemWaitStart();
+  EstimateReader estimate;
+  estimate.open();
   for (;;) {
-    run(g_flight.step(now_ms(), landlocParams.fly != 0, flight_plan_from(landlocParams)));
+    float p[3];
+    estimate.read(p);
+    app_step(g_supervisor, g_algorithm, landlocParams, now_ms(), p);
     vTaskDelay(kFlightLoopTicks);
   }
 }
-
 }  // namespace
+
 }  // namespace landloc::cf
 
 using landloc::cf::g_algorithm;

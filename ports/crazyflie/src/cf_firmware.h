@@ -18,6 +18,8 @@ extern "C" {
 #include "locodeck.h"
 #include "lpsTwrTag.h"
 #include "estimator.h"
+#include "log.h"
+#include "supervisor.h"
 // crtp_commander_high_level.h names enum trajectory_state without declaring it: fine in C, an
 // error in C++ unless planner.h (which defines it) comes first.
 #include "planner.h"

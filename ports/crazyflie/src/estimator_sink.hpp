@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: MIT
-// Where a tag's ranges go. LANDLOC_ESTIMATOR=stock (the default): the firmware's EKF, through
-// estimatorEnqueueDistance(). LANDLOC_ESTIMATOR=oot would run core's EKF as an out-of-tree
-// estimator, but core/estimation/ekf has no filter yet: that build option stops with an error
-// (Makefile and estimator_sink.cpp) instead of pretending.
+// Where an MD's ranges go: the firmware's measurement queue, through estimatorEnqueueDistance()
+// (estimator.h). With the stock EKF that is its TWR input; with LANDLOC_ESTIMATOR=oot the same
+// queue is drained by core's EKF running as the out-of-tree estimator (oot_estimator.cpp), so
+// the deck's task never touches the filter and both builds share one path.
 #pragma once
 
-#include "loco_algorithm.hpp"
+#include "core/swarm/mission_drone.hpp"
 
 namespace landloc::cf {
 
-class StockEkfSink final : public RangeSink {
+class QueueRangeSink final : public swarm::AnchorRangeSink {
  public:
-  void on_distance(uint8_t anchor_id, const float anchor_position_m[3], float range_m, float std_dev_m) override;
+  void on_anchor_range(const est::RangeMeasurement& m) override;
 };
 
 }  // namespace landloc::cf

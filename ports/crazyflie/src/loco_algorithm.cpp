@@ -5,12 +5,9 @@
 
 namespace landloc::cf {
 
-bool same_config(const AppConfig& a, const AppConfig& b) {
-  for (int i = 0; i < 3; ++i) {
-    if (a.position_m[i] != b.position_m[i]) return false;
-  }
-  return a.role == b.role && a.id == b.id && a.first_peer == b.first_peer && a.peer_count == b.peer_count &&
-         a.poll_period_ms == b.poll_period_ms && a.method == b.method && a.range_std_dev_m == b.range_std_dev_m &&
+bool same_stack(const AppConfig& a, const AppConfig& b) {
+  return a.role == b.role && a.id == b.id && a.anchors == b.anchors && a.first_ad_id == b.first_ad_id &&
+         a.first_md_id == b.first_md_id && a.slot_us == b.slot_us && a.range_std_dev_m == b.range_std_dev_m &&
          a.radio.tx_antenna_delay_ticks == b.radio.tx_antenna_delay_ticks &&
          a.radio.rx_antenna_delay_ticks == b.radio.rx_antenna_delay_ticks &&
          a.radio.min_delay_lead_ticks == b.radio.min_delay_lead_ticks &&
@@ -19,7 +16,7 @@ bool same_config(const AppConfig& a, const AppConfig& b) {
          a.twr.watchdog_us == b.twr.watchdog_us;
 }
 
-void LocoAlgorithm::init(dwDevice_s* dev, const AppConfig& config, RangeSink* sink, ClockUs clock) {
+void LocoAlgorithm::init(dwDevice_s* dev, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock) {
   config_ = config;
   sink_ = sink;
   clock_ = clock;
@@ -28,25 +25,86 @@ void LocoAlgorithm::init(dwDevice_s* dev, const AppConfig& config, RangeSink* si
 }
 
 void LocoAlgorithm::build() {
-  // Placement construction over trivially destructible objects: nothing to destroy first.
+  // Placement construction over trivially destructible objects: nothing to destroy first. A
+  // rebuild leaves an AD not serving: the app task asks again (it re-requests while on the
+  // ground with serving wanted).
   node_ = new (node_storage_) uwb::Node(config_.id);
+  messenger_ = new (messenger_storage_) uwb::Messenger(*node_, nullptr);
   initiator_ = new (initiator_storage_) uwb::TwrInitiator(*node_, config_.twr, this);
-  responder_ = new (responder_storage_) uwb::TwrResponder(*node_, config_.twr, this);
+  ad_ = nullptr;
+  md_ = nullptr;
+  if (config_.role == SwarmRole::AnchorDrone) {
+    responder_ = new (responder_storage_) uwb::TwrResponder(*node_, config_.twr, this);
+    swarm::AnchorDroneConfig a;
+    a.index = config_.ad_index();
+    a.anchors = config_.anchors;
+    a.mission_drones = config_.mission_drones;
+    a.first_ad_id = config_.first_ad_id;
+    a.first_md_id = config_.first_md_id;
+    a.slot_us = config_.slot_us;
+    ad_ = new (ad_storage_) swarm::AnchorDroneRole(*node_, *initiator_, *messenger_, a);
+  } else {
+    swarm::MissionDroneConfig m;
+    m.first_ad_id = config_.first_ad_id;
+    m.anchors = config_.anchors;
+    m.range_std_m = config_.range_std_dev_m;
+    md_ = new (md_storage_) swarm::MissionDroneRole(m, sink_);
+    responder_ = new (responder_storage_) uwb::TwrResponder(*node_, config_.twr, md_);
+  }
+  md_count_param_ = config_.mission_drones;
   radio_.attach(radio_.device(), config_.radio);
   deadline_armed_ = false;
-  poll_index_ = 0;
-  const uint64_t now = clock_();
-  // Spread anchors over one period by id, so that anchors switched on together do not start in
-  // lockstep (a real TDMA schedule is core/swarm's job).
-  next_poll_us_ = now + uint64_t{config_.poll_period_ms} * 1000u * (config_.id % 8u + 1u) / 8u;
+  ++counters_.rebuilds;
   arm(node_->resume(radio_));
 }
 
+bool LocoAlgorithm::exchange_running() const {
+  return node_->owner() != nullptr || initiator_->busy() || responder_->busy();
+}
+
 void LocoAlgorithm::update_config(const AppConfig& config) {
-  if (!initialized() || same_config(config, config_)) return;
-  if (node_->owner() != nullptr || initiator_->busy() || responder_->busy()) return;  // after the exchange
-  config_ = config;
-  build();
+  if (!initialized()) return;
+  if (!same_stack(config, config_)) {
+    if (exchange_running()) return;  // after the exchange
+    config_ = config;
+    build();
+    return;
+  }
+  if (config.mission_drones == md_count_param_ || config.mission_drones == 0) return;
+  md_count_param_ = config.mission_drones;
+  config_.mission_drones = config.mission_drones;
+  if (ad_ == nullptr) return;  // an MD answers whoever polls it
+  if (ad_->running()) {
+    if (config_.ad_index() == 0) {
+      ad_->announce_mission_drones(config.mission_drones);  // broadcast in AD0's next slot
+      ++counters_.md_count_broadcasts;
+    }
+    return;  // a follower learns it from AD0's broadcast
+  }
+  if (!exchange_running()) build();  // not serving: the new count is part of the next start
+}
+
+void LocoAlgorithm::request_serve(const float position_m[3]) {
+  for (int i = 0; i < 3; ++i) requested_position_m_[i] = position_m[i];
+  request_.store(1, std::memory_order_release);
+}
+
+void LocoAlgorithm::request_stop() { request_.store(2, std::memory_order_release); }
+
+void LocoAlgorithm::take_requests() {
+  const uint8_t r = request_.exchange(0, std::memory_order_acquire);
+  if (r == 0 || ad_ == nullptr) return;
+  if (r == 2) {
+    if (ad_->running()) ad_->stop(radio_);
+    return;
+  }
+  ad_->set_position(requested_position_m_);  // a serving AD announces the new one from its next poll
+  if (!ad_->running()) arm(ad_->start(radio_));
+}
+
+uwb::EventHandler& LocoAlgorithm::handler() {
+  if (ad_ != nullptr) return *ad_;
+  return *node_;
 }
 
 void LocoAlgorithm::arm(uwb::TimeoutUs timeout_us) {
@@ -58,117 +116,69 @@ void LocoAlgorithm::arm(uwb::TimeoutUs timeout_us) {
   deadline_us_ = clock_() + timeout_us;
 }
 
-void LocoAlgorithm::deliver(const uwb::RadioEvent& event) { arm(node_->on_event(radio_, event)); }
-
 uint32_t LocoAlgorithm::on_event(LocoEvent event) {
   if (!initialized()) return kWaitForeverMs;
   uwb::RadioEvent ev;
+  bool deliver = true;
   switch (event) {
-    case LocoEvent::PacketSent: deliver(radio_.tx_done_event()); break;
-    case LocoEvent::PacketReceived: deliver(radio_.rx_good_event()); break;
-    case LocoEvent::ReceiveTimeout:
-      ev.type = uwb::RadioEventType::RxTimeout;
-      deliver(ev);
-      break;
-    case LocoEvent::ReceiveFailed:
-      ev.type = uwb::RadioEventType::RxError;
-      deliver(ev);
-      break;
+    case LocoEvent::PacketSent: ev = radio_.tx_done_event(); break;
+    case LocoEvent::PacketReceived: ev = radio_.rx_good_event(); break;
+    case LocoEvent::ReceiveTimeout: ev.type = uwb::RadioEventType::RxTimeout; break;
+    case LocoEvent::ReceiveFailed: ev.type = uwb::RadioEventType::RxError; break;
     case LocoEvent::Timeout:
       if (deadline_armed_ && clock_() >= deadline_us_) {
         ++counters_.software_timeouts;
         ev.type = uwb::RadioEventType::SoftwareTimeout;
-        deliver(ev);
       } else {
         ++counters_.spurious_wakes;
+        deliver = false;
       }
       break;
   }
-  maybe_poll();
+  if (deliver) arm(handler().on_event(radio_, ev));
+  take_requests();
   return next_wait_ms();
 }
 
-void LocoAlgorithm::maybe_poll() {
-  if (!polling()) return;
-  const uint64_t now = clock_();
-  if (now < next_poll_us_ || node_->owner() != nullptr) return;
-  const uint8_t peer = static_cast<uint8_t>(config_.first_peer + poll_index_ % config_.peer_count);
-  poll_index_ = static_cast<uint8_t>((poll_index_ + 1u) % config_.peer_count);
-  const uwb::StartResult r = initiator_->start(radio_, peer, config_.method, config_.position_m);
-  if (r.status == uwb::RangeStatus::Ok) {
-    ++counters_.polls_started;
-    arm(r.timeout_us);
-  } else {
-    ++counters_.polls_refused;
-  }
-  const uint64_t period_us = uint64_t{config_.poll_period_ms} * 1000u;
-  next_poll_us_ += period_us;
-  if (next_poll_us_ <= now) next_poll_us_ = now + period_us;  // late: skip, never burst
-}
-
 uint32_t LocoAlgorithm::next_wait_ms() const {
-  bool any = false;
-  uint64_t until = 0;
-  if (deadline_armed_) {
-    any = true;
-    until = deadline_us_;
-  }
-  if (polling() && (!any || next_poll_us_ < until)) {
-    any = true;
-    until = next_poll_us_;
-  }
-  if (!any) return kWaitForeverMs;
+  uint32_t cap = kWaitForeverMs;
+  if (ad_ != nullptr && !ad_->running()) cap = kRequestPollMs;
+  if (!deadline_armed_) return cap;
   const uint64_t now = clock_();
-  if (until <= now) return 1;
-  const uint64_t ms = (until - now + 999u) / 1000u;
-  return ms >= kWaitForeverMs ? kWaitForeverMs - 1 : static_cast<uint32_t>(ms);
+  if (deadline_us_ <= now) return 1;
+  const uint64_t ms = (deadline_us_ - now + 999u) / 1000u;
+  return ms < cap ? static_cast<uint32_t>(ms) : cap;
 }
 
 void LocoAlgorithm::on_range(const uwb::RangeResult& result) {
-  if (result.status != uwb::RangeStatus::Ok) {
-    ++counters_.ranges_failed;
-    return;
+  if (result.status == uwb::RangeStatus::Ok) {
+    ++ranges_ok_;
+  } else {
+    ++ranges_failed_;
   }
-  ++counters_.ranges_ok;
-  if (result.local_is_initiator || !result.has_range || !result.has_peer_position) return;
-  remember_anchor(result.peer_id, result.peer_position_m);
-  if (sink_ != nullptr && config_.role == UwbRole::Tag) {
-    sink_->on_distance(result.peer_id, result.peer_position_m, result.range_m, config_.range_std_dev_m);
-    ++counters_.distances_out;
-  }
-}
-
-void LocoAlgorithm::remember_anchor(uint8_t id, const float position_m[3]) {
-  KnownAnchor* slot = nullptr;
-  for (KnownAnchor& a : anchors_) {
-    if (a.valid && a.id == id) {
-      slot = &a;
-      break;
-    }
-    if (!a.valid && slot == nullptr) slot = &a;
-  }
-  if (slot == nullptr) return;  // table full: the first kMaxAnchors anchors heard are kept
-  slot->id = id;
-  slot->valid = true;
-  for (int i = 0; i < 3; ++i) slot->position_m[i] = position_m[i];
 }
 
 bool LocoAlgorithm::anchor_position(uint8_t anchor_id, float out_m[3]) const {
-  for (const KnownAnchor& a : anchors_) {
-    if (a.valid && a.id == anchor_id) {
-      for (int i = 0; i < 3; ++i) out_m[i] = a.position_m[i];
-      return true;
-    }
-  }
-  return false;
+  if (md_ == nullptr || anchor_id < config_.first_ad_id) return false;
+  return md_->anchor_position(static_cast<uint8_t>(anchor_id - config_.first_ad_id), out_m);
 }
 
 uint8_t LocoAlgorithm::anchor_ids(uint8_t* out, int max_count) const {
   uint8_t n = 0;
-  for (const KnownAnchor& a : anchors_) {
-    if (a.valid && n < max_count) out[n++] = a.id;
+  float p[3];
+  if (md_ == nullptr) return 0;
+  for (uint8_t k = 0; k < config_.anchors && n < max_count; ++k) {
+    if (md_->anchor_position(k, p)) out[n++] = static_cast<uint8_t>(config_.first_ad_id + k);
   }
   return n;
+}
+
+bool LocoAlgorithm::ranging_converged(uint32_t min_ranges) const {
+  if (md_ == nullptr || config_.anchors == 0) return false;
+  for (uint8_t k = 0; k < config_.anchors; ++k) {
+    if (md_->ranges_from(k) < min_ranges) return false;
+  }
+  return true;
 }
 
 }  // namespace landloc::cf

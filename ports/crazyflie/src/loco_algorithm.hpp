@@ -1,18 +1,26 @@
 // SPDX-License-Identifier: MIT
-// core's USL stack as a Loco deck algorithm: one uwb::Node with a TwrInitiator and a TwrResponder
-// over the DW1000 adapter, driven by the deck's events, plus the anchor's polling schedule.
+// core/swarm's roles as a Loco deck algorithm: one uwb::Node with a TwrInitiator, a TwrResponder
+// and a Messenger over the DW1000 adapter, and on top either core's AnchorDroneRole (TDMA polls
+// with the AD's position, AD0 leading, MD-count broadcast) or core's MissionDroneRole (answers,
+// hands every range with the anchor position it carried to an AnchorRangeSink).
 //
 // The Loco deck's task (locodeck.c uwbTask) is the event loop: it calls onEvent for every
 // interrupt (TX done, RX good, RX timeout, RX failed) and, when the wait it was told to do runs
 // out without one, with eventTimeout; each call returns the next wait in milliseconds. core's
 // handlers return microseconds relative to their return, so this class keeps the deadline core
 // asked for in absolute time, delivers SoftwareTimeout only once that deadline has passed (the
-// deck also wakes every 2 s for its health probe, and this class for the polling schedule), and
-// returns the time to the earliest of the deadline and the next poll, rounded up to whole ms.
+// deck also wakes every 2 s for its health probe: locodeck.c locoHealthProbeMs), and returns the
+// time to it rounded up to whole ms. The AD's slot timing itself is in device ticks inside the
+// role; the ms rounding only makes the deck wake up to 1 ms late, which the role absorbs (it acts
+// on any wake at or after its instant, and delayed TX keeps the slot on the chip's clock).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 
+#include "core/swarm/anchor_drone.hpp"
+#include "core/swarm/mission_drone.hpp"
+#include "core/uwb/messaging.hpp"
 #include "core/uwb/node.hpp"
 #include "core/uwb/ranging/twr_initiator.hpp"
 #include "core/uwb/ranging/twr_responder.hpp"
@@ -26,43 +34,37 @@ enum class LocoEvent : uint8_t { Timeout = 0, PacketReceived, PacketSent, Receiv
 
 // What onEvent returns for "no timeout": locodeck.h MAX_TIMEOUT (portMAX_DELAY).
 inline constexpr uint32_t kWaitForeverMs = 0xFFFFFFFFu;
+// An AD that is not serving yet wakes this often to pick up the app task's serve request (the
+// deck's task otherwise sleeps until a frame or its 2 s probe).
+inline constexpr uint32_t kRequestPollMs = 20;
 
-enum class UwbRole : uint8_t {
-  Tag = 0,     // mission-drone side: answers polls, hands ranges + anchor positions to the estimator
-  Anchor = 1,  // anchor-drone side: polls its peers in turn with its own position (RangeInitCoords)
+enum class SwarmRole : uint8_t {
+  MissionDrone = 0,  // answers polls, hands ranges + anchor positions to the estimator
+  AnchorDrone = 1,   // polls the MDs in its TDMA slot with its own position
 };
 
 struct AppConfig {
-  UwbRole role = UwbRole::Tag;
-  uint8_t id = 0;
-  uint8_t first_peer = 0;  // an anchor polls first_peer, first_peer + 1, …, first_peer + peer_count − 1
-  uint8_t peer_count = 0;
-  uint16_t poll_period_ms = 10;  // between two consecutive polls of an anchor
-  uwb::TwrMethod method = uwb::TwrMethod::DoubleSided3;
-  float position_m[3] = {0.0f, 0.0f, 0.0f};  // an anchor's own position, sent in every poll
-  float range_std_dev_m = 0.25f;             // what the tag tells the estimator
+  SwarmRole role = SwarmRole::MissionDrone;
+  uint8_t id = 10;  // UWB id
+  uint8_t anchors = 4;
+  uint8_t mission_drones = 4;
+  uint8_t first_ad_id = 0;
+  uint8_t first_md_id = 10;
+  uint32_t slot_us = 3000;
+  float range_std_dev_m = 0.10f;  // what the MD tells the estimator
   Dw1000RadioConfig radio{};
   uwb::TwrConfig twr{};
+  // The AD's index i (id − first_ad_id); valid() requires 0 ≤ i < anchors for an AD.
+  uint8_t ad_index() const { return static_cast<uint8_t>(id - first_ad_id); }
 };
-bool same_config(const AppConfig& a, const AppConfig& b);
-
-// Where a tag's ranges go (the stock EKF through estimatorEnqueueDistance on the drone).
-class RangeSink {
- public:
-  virtual void on_distance(uint8_t anchor_id, const float anchor_position_m[3], float range_m, float std_dev_m) = 0;
-
- protected:
-  ~RangeSink() = default;
-};
+// Same stack (a rebuild is needed when not); the MD count is not part of it (see update_config).
+bool same_stack(const AppConfig& a, const AppConfig& b);
 
 struct AlgorithmCounters {
-  uint32_t polls_started = 0;
-  uint32_t polls_refused = 0;  // start() did not send (node busy, position out of range, TX refused)
-  uint32_t ranges_ok = 0;      // exchanges that ended Ok on this side (with or without a range here)
-  uint32_t ranges_failed = 0;
-  uint32_t distances_out = 0;  // handed to the RangeSink
   uint32_t software_timeouts = 0;
-  uint32_t spurious_wakes = 0;  // eventTimeout before core's deadline (deck probe, poll schedule)
+  uint32_t spurious_wakes = 0;  // eventTimeout before core's deadline (deck probe, request poll)
+  uint32_t rebuilds = 0;
+  uint32_t md_count_broadcasts = 0;  // AD0: MD-count changes handed to the role's broadcast
 };
 
 using ClockUs = uint64_t (*)();
@@ -72,58 +74,77 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   // Trivially constructible, for static storage; init() builds the stack in place.
   LocoAlgorithm() = default;
 
-  // The deck's init(dev): (re)builds node, initiator and responder and leaves the radio listening.
-  void init(dwDevice_s* dev, const AppConfig& config, RangeSink* sink, ClockUs clock);
-  // Rebuilds the stack when the configuration changed and no exchange is running.
+  // The deck's init(dev): (re)builds the stack and leaves the radio listening. `sink` receives
+  // an MD's ranges (the estimator).
+  void init(dwDevice_s* dev, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock);
+  // Called with the parameters before every event. A changed stack is rebuilt once no exchange
+  // runs. A changed MD count on a serving AD0 goes to the role's broadcast (followers and MDs
+  // learn it over the air, as in core); on a serving follower it is ignored; otherwise it is
+  // part of the next (re)start.
   void update_config(const AppConfig& config);
   // The deck's onEvent: returns the wait in ms (kWaitForeverMs for none).
   uint32_t on_event(LocoEvent event);
 
-  // Anchors heard in polls (for the deck's getAnchorPosition / getAnchorIdList).
-  static constexpr uint8_t kMaxAnchors = 16;
-  bool anchor_position(uint8_t anchor_id, float out_m[3]) const;
-  uint8_t anchor_ids(uint8_t* out, int max_count) const;
+  // From the app task (any task): an AD starts serving with `position_m` announced in its polls,
+  // or stops. Taken up by the deck's task at its next event (≤ kRequestPollMs later).
+  void request_serve(const float position_m[3]);
+  void request_stop();
 
   bool initialized() const { return node_ != nullptr; }
+  bool serving() const { return ad_ != nullptr && ad_->running(); }
   const AppConfig& config() const { return config_; }
   const AlgorithmCounters& counters() const { return counters_; }
   const uwb::Node* node() const { return node_; }
+  const swarm::AnchorDroneRole* anchor_role() const { return ad_; }
+  const swarm::MissionDroneRole* mission_role() const { return md_; }
   Dw1000Radio& radio() { return radio_; }
 
+  // An MD: anchors heard (for the deck's getAnchorPosition / getAnchorIdList), and whether every
+  // anchor of the swarm has delivered at least `min_ranges` ranges (the app's take-off gate).
+  bool anchor_position(uint8_t anchor_id, float out_m[3]) const;
+  uint8_t anchor_ids(uint8_t* out, int max_count) const;
+  bool ranging_converged(uint32_t min_ranges) const;
+
+  // The initiator's and (for an AD) the responder's results: nothing to do but count; an MD's
+  // responder reports to its MissionDroneRole directly.
   void on_range(const uwb::RangeResult& result) override;
+  uint32_t ranges_ok() const { return ranges_ok_; }
+  uint32_t ranges_failed() const { return ranges_failed_; }
 
  private:
   void build();
-  void deliver(const uwb::RadioEvent& event);
+  void take_requests();
+  uwb::EventHandler& handler();
   void arm(uwb::TimeoutUs timeout_us);
-  void maybe_poll();
   uint32_t next_wait_ms() const;
-  bool polling() const { return config_.role == UwbRole::Anchor && config_.peer_count > 0; }
-  void remember_anchor(uint8_t id, const float position_m[3]);
-
-  struct KnownAnchor {
-    uint8_t id = 0;
-    bool valid = false;
-    float position_m[3] = {0.0f, 0.0f, 0.0f};
-  };
+  bool exchange_running() const;
 
   Dw1000Radio radio_{};
   AppConfig config_{};
-  RangeSink* sink_ = nullptr;
+  swarm::AnchorRangeSink* sink_ = nullptr;
   ClockUs clock_ = nullptr;
   // In-place storage: these classes have constructors that must not run at static-init time.
   alignas(uwb::Node) unsigned char node_storage_[sizeof(uwb::Node)] = {};
   alignas(uwb::TwrInitiator) unsigned char initiator_storage_[sizeof(uwb::TwrInitiator)] = {};
   alignas(uwb::TwrResponder) unsigned char responder_storage_[sizeof(uwb::TwrResponder)] = {};
+  alignas(uwb::Messenger) unsigned char messenger_storage_[sizeof(uwb::Messenger)] = {};
+  alignas(swarm::AnchorDroneRole) unsigned char ad_storage_[sizeof(swarm::AnchorDroneRole)] = {};
+  alignas(swarm::MissionDroneRole) unsigned char md_storage_[sizeof(swarm::MissionDroneRole)] = {};
   uwb::Node* node_ = nullptr;
   uwb::TwrInitiator* initiator_ = nullptr;
   uwb::TwrResponder* responder_ = nullptr;
+  uwb::Messenger* messenger_ = nullptr;
+  swarm::AnchorDroneRole* ad_ = nullptr;
+  swarm::MissionDroneRole* md_ = nullptr;
   bool deadline_armed_ = false;
   uint64_t deadline_us_ = 0;
-  uint64_t next_poll_us_ = 0;
-  uint8_t poll_index_ = 0;
-  KnownAnchor anchors_[kMaxAnchors] = {};
+  uint8_t md_count_param_ = 0;  // the MD count of the parameters last seen
+  // Requests from the app task: the position is written before the flag is released.
+  std::atomic<uint8_t> request_{0};  // 0 none, 1 serve, 2 stop
+  float requested_position_m_[3] = {0.0f, 0.0f, 0.0f};
   AlgorithmCounters counters_{};
+  uint32_t ranges_ok_ = 0;
+  uint32_t ranges_failed_ = 0;
 };
 
 }  // namespace landloc::cf

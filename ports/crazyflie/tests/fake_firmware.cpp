@@ -12,6 +12,9 @@ double now_s = 1.0;
 std::vector<distanceMeasurement_t> distances;
 std::vector<std::string> commander;
 TaskFunction_t created_task = nullptr;
+std::deque<measurement_t> queue;
+bool flying = false;
+float estimate_m[3] = {0.0f, 0.0f, 0.0f};
 
 uint64_t now_us() { return static_cast<uint64_t>(now_s * 1e6); }
 
@@ -33,6 +36,25 @@ void reset() {
   distances.clear();
   commander.clear();
   created_task = nullptr;
+  queue.clear();
+  flying = false;
+  for (float& e : estimate_m) e = 0.0f;
+  // The defaults of src/c/landloc_params.c (a C file with the firmware's PARAM macros, not
+  // compiled into the host tests).
+  landloc_params_t& p = landlocParams;
+  p = landloc_params_t{};
+  p.role = 0;
+  p.id = 10;
+  p.anchors = 4;
+  p.mds = 4;
+  p.firstAd = 0;
+  p.firstMd = 10;
+  p.slotUs = 3000;
+  p.antDelay = 16436;
+  p.stdDev = 0.10f;
+  p.height = 0.5f;
+  p.flyTime = 4.0f;
+  p.startStd = 2.0f;
 }
 }  // namespace fake
 
@@ -52,7 +74,7 @@ std::string fmt_float(const char* name, float a, float b, float c = 0.0f, float 
 
 extern "C" {
 
-landloc_params_t landlocParams = {0, 1, 10, 1, 1, 0, 10, 16436, 0.0f, 0.0f, 0.0f, 0.25f, 0.5f, 4.0f};
+landloc_params_t landlocParams = {};
 uwbAlgorithm_t uwbTwrTagAlgorithm = {};
 
 BaseType_t xTaskCreate(TaskFunction_t pxTaskCode, const char* const, const uint16_t, void* const, UBaseType_t,
@@ -149,7 +171,24 @@ void dwSpiWrite8(dwDevice_t* dev, uint8_t regid, uint32_t address, uint8_t data)
 
 void estimatorEnqueue(const measurement_t* measurement) {
   if (measurement->type == MeasurementTypeDistance) fake::distances.push_back(measurement->data.distance);
+  fake::queue.push_back(*measurement);
 }
+
+bool estimatorDequeue(measurement_t* measurement) {
+  if (fake::queue.empty()) return false;
+  *measurement = fake::queue.front();
+  fake::queue.pop_front();
+  return true;
+}
+
+bool supervisorIsFlying(void) { return fake::flying; }
+
+// stateEstimate.x/y/z → ids 1..3, read from fake::estimate_m.
+logVarId_t logGetVarId(const char* group, const char* name) {
+  if (std::strcmp(group, "stateEstimate") != 0 || name[0] < 'x' || name[0] > 'z' || name[1] != 0) return 0xffff;
+  return static_cast<logVarId_t>(1 + (name[0] - 'x'));
+}
+float logGetFloat(logVarId_t varid) { return varid >= 1 && varid <= 3 ? fake::estimate_m[varid - 1] : 0.0f; }
 
 int crtpCommanderHighLevelTakeoff(const float absoluteHeight_m, const float duration_s) {
   fake::commander.push_back(fmt_float("takeoff", absoluteHeight_m, duration_s));

@@ -2,10 +2,12 @@
 // Host fakes of the firmware functions cf_api/firmware_api.h declares: a DW1000 behind libdw1000
 // reduced to what the adapter observes (registers it writes, timestamps it reads, a device clock
 // with its own crystal offset, delayed TX that is late when its instant has passed), plus
-// recorders for the estimator, the high-level commander and task creation.
+// recorders for the estimator, the high-level commander and task creation; the estimator's
+// measurement queue, the supervisor's flying flag and the stateEstimate log variables.
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -47,5 +49,8 @@ double time_of_ticks(const dwDevice_t& dev, uint64_t ticks);  // the global time
 extern std::vector<distanceMeasurement_t> distances;
 extern std::vector<std::string> commander;
 extern TaskFunction_t created_task;
+extern std::deque<measurement_t> queue;  // the firmware's measurement queue (estimatorEnqueue → estimatorDequeue)
+extern bool flying;                      // supervisorIsFlying()
+extern float estimate_m[3];              // logGetFloat of stateEstimate.x/y/z
 void reset();
 }  // namespace fake

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The Loco-deck glue: core's stack driven through LocoAlgorithm by deck events, two fake
-// DW1000s exchanging frames over a fake air (fixed time of flight, true antenna delays equal to
-// the configured ones, crystals off by ±ppm), the app's appInit/callbacks, the flight sequence.
+// The Loco-deck glue: core/swarm's AD and MD roles driven through LocoAlgorithm by deck events,
+// two fake DW1000s exchanging frames over a fake air (fixed time of flight, true antenna delays
+// equal to the configured ones, crystals off by ±ppm), the app's appInit/callbacks, the role
+// supervisor and the flight sequence.
 #include "loco_algorithm.hpp"
 
 #include <gtest/gtest.h>
@@ -12,7 +13,9 @@
 #include "app_config.hpp"
 #include "core/uwb/device_time.hpp"
 #include "core/uwb/frame.hpp"
+#include "core/swarm/swarm_messages.hpp"
 #include "core/uwb/ranging/twr_payloads.hpp"
+#include "estimator_sink.hpp"
 #include "fake_firmware.hpp"
 #include "flight_sequence.hpp"
 
@@ -23,15 +26,9 @@ uint64_t fake_clock() { return fake::now_us(); }
 
 constexpr double kC = 299702547.0;
 
-struct CollectingSink final : RangeSink {
-  struct Entry {
-    uint8_t id;
-    float pos[3];
-    float range;
-    float std_dev;
-  };
-  std::vector<Entry> got;
-  void on_distance(uint8_t id, const float p[3], float r, float s) override { got.push_back({id, {p[0], p[1], p[2]}, r, s}); }
+struct CollectingSink final : swarm::AnchorRangeSink {
+  std::vector<est::RangeMeasurement> got;
+  void on_anchor_range(const est::RangeMeasurement& m) override { got.push_back(m); }
 };
 
 // Two devices in the air, `distance_m` apart. Each step takes the one pending transmission,
@@ -40,6 +37,9 @@ struct Air {
   struct Side {
     dwDevice_t dev;
     LocoAlgorithm algo;
+    double wake_s = 1e30;  // when the deck's task would call onEvent(eventTimeout) next
+    void took(uint32_t wait_ms) { wake_s = wait_ms == kWaitForeverMs ? 1e30 : fake::now_s + wait_ms * 1e-3; }
+    void timeout() { took(algo.on_event(LocoEvent::Timeout)); }
   };
   Side side[2];
   double distance_m = 3.0;
@@ -67,10 +67,10 @@ struct Air {
       }
       ++frames;
       fake::now_s += 100e-6;  // interrupt latency
-      side[s].algo.on_event(LocoEvent::PacketSent);
+      side[s].took(side[s].algo.on_event(LocoEvent::PacketSent));
       if (heard) {
         fake::now_s += 50e-6;
-        side[1 - s].algo.on_event(LocoEvent::PacketReceived);
+        side[1 - s].took(side[1 - s].algo.on_event(LocoEvent::PacketReceived));
       }
       return true;
     }
@@ -80,27 +80,44 @@ struct Air {
     for (int i = 0; i < max_steps && step(); ++i) {
     }
   }
+  // The deck tasks' loops until `until_s`: each side is woken when the wait it returned ends
+  // (whole ms, as locodeck.c), and frames fly as they are sent.
+  void advance(double until_s) {
+    for (;;) {
+      int next = side[0].wake_s <= side[1].wake_s ? 0 : 1;
+      if (side[next].wake_s > until_s) break;
+      if (side[next].wake_s > fake::now_s) fake::now_s = side[next].wake_s;
+      side[next].timeout();
+      run();
+    }
+    if (fake::now_s < until_s) fake::now_s = until_s;
+  }
 };
 
-AppConfig anchor_config() {
+AppConfig ad_config(uint8_t index) {
   AppConfig c;
-  c.role = UwbRole::Anchor;
-  c.id = 3;
-  c.first_peer = 10;
-  c.peer_count = 1;
-  c.poll_period_ms = 20;
-  c.position_m[0] = -2.0f;
-  c.position_m[1] = 2.0f;
-  c.position_m[2] = 0.0f;
+  c.role = SwarmRole::AnchorDrone;
+  c.id = index;  // first_ad_id 0
+  c.anchors = 4;
+  c.mission_drones = 1;
   return c;
 }
 
-AppConfig tag_config() {
+AppConfig md_config(uint8_t j) {
   AppConfig c;
-  c.role = UwbRole::Tag;
-  c.id = 10;
+  c.role = SwarmRole::MissionDrone;
+  c.id = static_cast<uint8_t>(10 + j);
+  c.anchors = 4;
   c.range_std_dev_m = 0.1f;
   return c;
+}
+
+const float kAd0Position[3] = {-2.0f, 2.0f, 0.05f};
+
+uwb::Frame last_frame(const dwDevice_t& dev) {
+  uwb::Frame f;
+  EXPECT_EQ(uwb::decode_frame(dev.tx_data.data(), dev.tx_data.size() + 2, &f), uwb::DecodeStatus::Ok);
+  return f;
 }
 
 class LocoAlgorithmTest : public ::testing::Test {
@@ -108,89 +125,163 @@ class LocoAlgorithmTest : public ::testing::Test {
   void SetUp() override { fake::reset(); }
 };
 
-TEST_F(LocoAlgorithmTest, TagListensAndWaitsForever) {
+TEST_F(LocoAlgorithmTest, MissionDroneListensAndWaitsForever) {
   dwDevice_t dev;
   LocoAlgorithm algo;
   CollectingSink sink;
-  algo.init(&dev, tag_config(), &sink, fake_clock);
+  algo.init(&dev, md_config(0), &sink, fake_clock);
   EXPECT_EQ(dev.mode, FakeMode::Rx);
-  EXPECT_FALSE(dev.rxwtoe_on_chip);
+  EXPECT_NE(algo.mission_role(), nullptr);
+  EXPECT_EQ(algo.anchor_role(), nullptr);
   EXPECT_EQ(algo.on_event(LocoEvent::Timeout), kWaitForeverMs);  // the deck's 2 s probe
   EXPECT_EQ(algo.counters().spurious_wakes, 1u);
   EXPECT_EQ(algo.counters().software_timeouts, 0u);
 }
 
-TEST_F(LocoAlgorithmTest, AnchorPollsOnItsScheduleWithItsPosition) {
+TEST_F(LocoAlgorithmTest, AnchorDroneServesOnlyWhenAskedThenPollsMd0WithItsPosition) {
   dwDevice_t dev;
   LocoAlgorithm algo;
-  algo.init(&dev, anchor_config(), nullptr, fake_clock);
-  // First poll after (id % 8 + 1) / 8 of a period: 4/8 × 20 ms.
-  EXPECT_EQ(algo.on_event(LocoEvent::Timeout), 10u);
+  algo.init(&dev, ad_config(0), nullptr, fake_clock);
+  ASSERT_NE(algo.anchor_role(), nullptr);
+  EXPECT_FALSE(algo.serving());
+  // Not serving: a USL responder that wakes every kRequestPollMs for the app task's request.
+  EXPECT_EQ(algo.on_event(LocoEvent::Timeout), kRequestPollMs);
   EXPECT_FALSE(dev.tx_pending);
-  fake::now_s += 0.010;
+  algo.request_serve(kAd0Position);
   const uint32_t wait = algo.on_event(LocoEvent::Timeout);
-  ASSERT_TRUE(dev.tx_pending);
-  EXPECT_EQ(algo.counters().polls_started, 1u);
-  EXPECT_EQ(wait, 10u);  // core's 10 ms watchdog
-  uwb::Frame f;
-  ASSERT_EQ(uwb::decode_frame(dev.tx_data.data(), dev.tx_data.size() + 2, &f), uwb::DecodeStatus::Ok);
+  EXPECT_TRUE(algo.serving());
+  ASSERT_TRUE(dev.tx_pending);  // AD0 leads: polls at once
+  EXPECT_EQ(algo.anchor_role()->counters().polls_started, 1u);
+  EXPECT_GE(wait, 1u);
+  EXPECT_LE(wait, 12u);  // the next cycle (4 × 3 ms) or the exchange watchdog
+  const uwb::Frame f = last_frame(dev);
   EXPECT_EQ(f.type, uwb::FrameType::RangeInitCoords);
-  EXPECT_EQ(f.src, 3);
+  EXPECT_EQ(f.src, 0);
   EXPECT_EQ(f.dst, 10);
-  EXPECT_TRUE(dev.wait4resp);
-  EXPECT_EQ(dev.w4r_tim, 300u);
-  EXPECT_EQ(dev.rx_fwto, 800);
+  uwb::PollPayload pp;
+  ASSERT_EQ(uwb::decode_poll(f, &pp), uwb::PayloadStatus::Ok);
+  EXPECT_EQ(pp.method, uwb::TwrMethod::DoubleSided3);
+  EXPECT_EQ(pp.position_mm[0], -2000);
+  EXPECT_EQ(pp.position_mm[1], 2000);
+  EXPECT_EQ(pp.position_mm[2], 50);
+  algo.request_stop();
+  algo.on_event(LocoEvent::ReceiveTimeout);
+  EXPECT_FALSE(algo.serving());
+}
+
+TEST_F(LocoAlgorithmTest, DsTwrFromAd0ReachesTheMdsEstimatorQueueWithTheAnnouncedPosition) {
+  Air air;
+  air.side[0].dev.ppm = 15.0;
+  air.side[1].dev.ppm = -12.0;
+  air.side[1].dev.clock_offset_ticks = 123456789012ull;
+  QueueRangeSink sink;  // the app's sink: estimatorEnqueueDistance
+  air.side[0].algo.init(&air.side[0].dev, ad_config(0), nullptr, fake_clock);
+  air.side[1].algo.init(&air.side[1].dev, md_config(0), &sink, fake_clock);
+  air.side[0].algo.request_serve(kAd0Position);
+  for (int round = 0; round < 3; ++round) {
+    air.side[0].algo.on_event(LocoEvent::Timeout);
+    air.run();
+    fake::now_s += 0.012;  // one cycle: 4 ADs × 3 ms
+  }
+  EXPECT_EQ(air.frames, 9u);  // poll, response, final × 3
+  ASSERT_EQ(fake::distances.size(), 3u);
+  for (const auto& d : fake::distances) {
+    EXPECT_EQ(d.anchorId, 0);
+    EXPECT_NEAR(d.distance, 3.0f, 0.01f);
+    EXPECT_FLOAT_EQ(d.x, -2.0f);
+    EXPECT_FLOAT_EQ(d.y, 2.0f);
+    EXPECT_FLOAT_EQ(d.z, 0.05f);
+    EXPECT_FLOAT_EQ(d.stdDev, 0.1f);
+  }
+  float p[3];
+  ASSERT_TRUE(air.side[1].algo.anchor_position(0, p));
+  EXPECT_FLOAT_EQ(p[0], -2.0f);
+  uint8_t ids[4];
+  EXPECT_EQ(air.side[1].algo.anchor_ids(ids, 4), 1);
+  EXPECT_EQ(ids[0], 0);
+  EXPECT_EQ(air.side[1].algo.mission_role()->ranges_from(0), 3u);
+  EXPECT_FALSE(air.side[1].algo.ranging_converged(1));  // AD1..AD3 never ranged
+  EXPECT_EQ(air.side[0].algo.ranges_ok(), 3u);
+  EXPECT_EQ(air.side[1].dev.mode, FakeMode::Rx);  // listening again
+}
+
+TEST_F(LocoAlgorithmTest, MdCountChangeOnAd0GoesOutAsTheRolesBroadcastAndAFollowerTakesIt) {
+  Air air;  // AD0 and AD1; no MD answers, so every poll ends in the initiator's RX timeout
+  air.side[0].algo.init(&air.side[0].dev, ad_config(0), nullptr, fake_clock);
+  air.side[1].algo.init(&air.side[1].dev, ad_config(1), nullptr, fake_clock);
+  air.side[1].algo.request_serve(kAd0Position);  // a follower listens until it hears AD0
+  air.side[1].timeout();
+  air.side[0].algo.request_serve(kAd0Position);
+  air.side[0].timeout();
+  air.run();
+  air.advance(fake::now_s + 0.030);
+  const swarm::AnchorDroneRole& follower = *air.side[1].algo.anchor_role();
+  EXPECT_GE(follower.counters().leader_polls_heard, 2u);
+  EXPECT_GE(follower.counters().polls_started, 2u);
+  AppConfig changed = ad_config(0);
+  changed.mission_drones = 8;
+  air.side[0].algo.update_config(changed);
+  EXPECT_EQ(air.side[0].algo.counters().md_count_broadcasts, 1u);
+  EXPECT_EQ(air.side[0].algo.counters().rebuilds, 1u);  // no rebuild: the role keeps serving
+  const uint32_t frames_before = air.frames;
+  air.advance(fake::now_s + 0.030);
+  EXPECT_GT(air.frames, frames_before);
+  EXPECT_EQ(air.side[0].algo.anchor_role()->mission_drones(), 8);
+  EXPECT_EQ(follower.mission_drones(), 8);  // heard AD0's broadcast
+  // A follower's own parameter change neither rebuilds it nor broadcasts while it serves.
+  AppConfig own = ad_config(1);
+  own.mission_drones = 3;
+  air.side[1].algo.update_config(own);
+  EXPECT_EQ(follower.mission_drones(), 8);
+  EXPECT_EQ(air.side[1].algo.counters().md_count_broadcasts, 0u);
+  EXPECT_EQ(air.side[1].algo.counters().rebuilds, 1u);
+  EXPECT_TRUE(air.side[1].algo.serving());
 }
 
 TEST_F(LocoAlgorithmTest, SoftwareTimeoutOnlyOnceCoresDeadlinePassed) {
   dwDevice_t dev;
   LocoAlgorithm algo;
-  AppConfig c = anchor_config();
-  c.poll_period_ms = 1000;
+  AppConfig c = md_config(0);
   algo.init(&dev, c, nullptr, fake_clock);
-  fake::now_s += 0.5;
-  algo.on_event(LocoEvent::Timeout);  // poll sent; nobody answers
-  ASSERT_EQ(algo.counters().polls_started, 1u);
+  // An MD answers a poll; the final never comes, so core's 10 ms watchdog ends the exchange.
+  uint8_t bytes[32];
+  uwb::PollPayload pp;
+  pp.sequence = 1;
+  pp.method = uwb::TwrMethod::DoubleSided3;
+  pp.has_position = true;
+  uwb::Frame poll;
+  poll.src = 0;
+  poll.dst = 10;
+  uwb::encode_poll(pp, &poll);
+  const size_t n = uwb::encode_frame(poll, bytes, sizeof bytes);
+  dev.rx_data.assign(bytes, bytes + n);
+  dev.rx_stamp = fake::device_ticks(dev, fake::now_s);
+  algo.on_event(LocoEvent::PacketReceived);
+  ASSERT_NE(algo.node()->owner(), nullptr);
   fake::now_s += 0.004;
   EXPECT_EQ(algo.on_event(LocoEvent::Timeout), 6u);  // early wake: 6 ms of the watchdog remain
   EXPECT_EQ(algo.counters().software_timeouts, 0u);
   fake::now_s += 0.0061;
   algo.on_event(LocoEvent::Timeout);
   EXPECT_EQ(algo.counters().software_timeouts, 1u);
-  EXPECT_EQ(algo.counters().ranges_failed, 1u);  // Aborted
+  EXPECT_EQ(algo.mission_role()->counters().failed_exchanges, 1u);
   EXPECT_EQ(algo.node()->owner(), nullptr);
 }
 
-TEST_F(LocoAlgorithmTest, DsTwrThroughTwoAdaptersFeedsTheTagsEstimator) {
-  Air air;
-  air.side[0].dev.ppm = 15.0;
-  air.side[1].dev.ppm = -12.0;
-  air.side[1].dev.clock_offset_ticks = 123456789012ull;
-  CollectingSink sink;
-  air.side[0].algo.init(&air.side[0].dev, anchor_config(), nullptr, fake_clock);
-  air.side[1].algo.init(&air.side[1].dev, tag_config(), &sink, fake_clock);
-  for (int round = 0; round < 3; ++round) {
-    fake::now_s += 0.020;
-    air.side[0].algo.on_event(LocoEvent::Timeout);
-    air.run();
-  }
-  EXPECT_EQ(air.frames, 9u);  // poll, response, final × 3
-  ASSERT_EQ(sink.got.size(), 3u);
-  for (const auto& e : sink.got) {
-    EXPECT_EQ(e.id, 3);
-    EXPECT_NEAR(e.range, 3.0f, 0.01f);
-    EXPECT_FLOAT_EQ(e.pos[0], -2.0f);
-    EXPECT_FLOAT_EQ(e.pos[1], 2.0f);
-    EXPECT_FLOAT_EQ(e.std_dev, 0.1f);
-  }
-  float p[3];
-  ASSERT_TRUE(air.side[1].algo.anchor_position(3, p));
-  EXPECT_FLOAT_EQ(p[0], -2.0f);
-  uint8_t ids[4];
-  EXPECT_EQ(air.side[1].algo.anchor_ids(ids, 4), 1);
-  EXPECT_EQ(ids[0], 3);
-  EXPECT_EQ(air.side[0].algo.counters().ranges_ok, 3u);
-  EXPECT_EQ(air.side[1].dev.mode, FakeMode::Rx);  // listening again
+TEST_F(LocoAlgorithmTest, RoleChangeWaitsForTheExchangeToEnd) {
+  dwDevice_t dev;
+  LocoAlgorithm algo;
+  algo.init(&dev, ad_config(0), nullptr, fake_clock);
+  algo.request_serve(kAd0Position);
+  algo.on_event(LocoEvent::Timeout);
+  ASSERT_NE(algo.node()->owner(), nullptr);
+  algo.update_config(md_config(2));
+  EXPECT_EQ(algo.config().role, SwarmRole::AnchorDrone);  // exchange in progress
+  algo.on_event(LocoEvent::ReceiveTimeout);
+  algo.update_config(md_config(2));
+  EXPECT_EQ(algo.config().role, SwarmRole::MissionDrone);
+  EXPECT_EQ(algo.node()->id(), 12);
+  EXPECT_FALSE(algo.serving());
 }
 
 // SS-TWR leaves the range on the initiator, with the carrier-integrator correction: checks the
@@ -255,32 +346,94 @@ TEST_F(LocoAlgorithmTest, SsTwrClockCorrectionUsesTheIntegratorWithTheRightSign)
 }
 
 TEST_F(LocoAlgorithmTest, ParametersAreClampedIntoAUsableConfiguration) {
-  landloc_params_t p = {1, 255, 10, 2, 9, 0, 0, 16000, 1.0f, 2.0f, 0.0f, -1.0f, 0.0f, 0.0f};
+  landloc_params_t p = landlocParams;
+  p.role = 1;
+  p.id = 9;  // not one of the 4 ADs (ids 0..3)
+  p.mds = 0;
+  p.slotUs = 100;
+  p.stdDev = -1.0f;
+  p.antDelay = 16000;
+  p.height = 0.0f;
+  p.flyTime = 0.0f;
   const AppConfig c = app_config_from(p);
-  EXPECT_EQ(c.role, UwbRole::Anchor);
-  EXPECT_EQ(c.id, 254);
-  EXPECT_EQ(c.method, uwb::TwrMethod::DoubleSided3);
-  EXPECT_EQ(c.poll_period_ms, kMinPollPeriodMs);
-  EXPECT_FLOAT_EQ(c.range_std_dev_m, 0.25f);
+  EXPECT_EQ(c.role, SwarmRole::AnchorDrone);
+  EXPECT_EQ(c.id, 0);
+  EXPECT_EQ(c.mission_drones, 1);
+  EXPECT_EQ(c.slot_us, kMinSlotUs);
+  EXPECT_FLOAT_EQ(c.range_std_dev_m, 0.10f);
   EXPECT_EQ(c.radio.tx_antenna_delay_ticks, 16000);
+  p.role = 0;
+  p.id = 255;
+  EXPECT_EQ(app_config_from(p).id, 254);
   const FlightPlan f = flight_plan_from(p);
   EXPECT_FLOAT_EQ(f.height_m, 0.1f);
   EXPECT_FLOAT_EQ(f.goto_s, 1.0f);
 }
 
-TEST_F(LocoAlgorithmTest, RoleChangeWaitsForTheExchangeToEnd) {
-  dwDevice_t dev;
-  LocoAlgorithm algo;
-  algo.init(&dev, anchor_config(), nullptr, fake_clock);
-  fake::now_s += 0.010;
-  algo.on_event(LocoEvent::Timeout);
-  ASSERT_NE(algo.node()->owner(), nullptr);
-  algo.update_config(tag_config());
-  EXPECT_EQ(algo.config().role, UwbRole::Anchor);  // exchange in progress
-  algo.on_event(LocoEvent::ReceiveTimeout);
-  algo.update_config(tag_config());
-  EXPECT_EQ(algo.config().role, UwbRole::Tag);
-  EXPECT_EQ(algo.node()->id(), 10);
+SupervisorInputs ad_inputs(uint32_t t_ms, bool fly, bool serving) {
+  SupervisorInputs in;
+  in.now_ms = t_ms;
+  in.anchor = true;
+  in.fly = fly;
+  in.serving = serving;
+  in.estimate_m[0] = 1.9f;
+  in.estimate_m[1] = -2.1f;
+  in.estimate_m[2] = 0.01f;
+  in.param_position_m[0] = 2.0f;
+  in.param_position_m[1] = -2.0f;
+  in.plan.target_m[0] = 2.0f;
+  in.plan.target_m[1] = -2.0f;
+  return in;
+}
+
+TEST(RoleSupervisorTest, AnAdFliesOutLandsSettlesThenServesWithItsEstimatedPosition) {
+  RoleSupervisor s;
+  EXPECT_EQ(s.step(ad_inputs(0, false, false)).request, ServeRequest::None);  // waits for `fly`
+  EXPECT_EQ(s.step(ad_inputs(100, true, false)).step.command, FlightCommand::Takeoff);
+  EXPECT_EQ(s.step(ad_inputs(2100, true, false)).step.command, FlightCommand::GoTo);
+  EXPECT_EQ(s.step(ad_inputs(6100, true, false)).step.command, FlightCommand::Land);
+  SupervisorOutput o = s.step(ad_inputs(8100, true, false));
+  EXPECT_EQ(s.phase(), FlightPhase::OnGround);
+  EXPECT_EQ(o.request, ServeRequest::None);  // settling
+  o = s.step(ad_inputs(8100 + kLandSettleMs, true, false));
+  ASSERT_EQ(o.request, ServeRequest::Serve);
+  EXPECT_FLOAT_EQ(o.position_m[0], 1.9f);
+  EXPECT_FLOAT_EQ(o.position_m[1], -2.1f);
+  EXPECT_EQ(s.step(ad_inputs(9200, true, true)).request, ServeRequest::None);  // serving
+  // A new flight (fly 0 → 1) stops the serving first.
+  s.step(ad_inputs(9300, false, true));
+  o = s.step(ad_inputs(9400, true, true));
+  EXPECT_EQ(o.step.command, FlightCommand::Takeoff);
+  EXPECT_EQ(o.request, ServeRequest::Stop);
+}
+
+TEST(RoleSupervisorTest, AHandPlacedAdServesAtOnceWithTheParameterPosition) {
+  RoleSupervisor s;
+  SupervisorInputs in = ad_inputs(0, false, false);
+  in.serve = true;
+  in.position_from_params = true;
+  const SupervisorOutput o = s.step(in);
+  ASSERT_EQ(o.request, ServeRequest::Serve);
+  EXPECT_FLOAT_EQ(o.position_m[0], 2.0f);
+  EXPECT_FLOAT_EQ(o.position_m[1], -2.0f);
+}
+
+TEST(RoleSupervisorTest, AnMdTakesOffOnlyOnceItsRangingConverged) {
+  RoleSupervisor s;
+  SupervisorInputs in;
+  in.fly = true;
+  in.now_ms = 100;
+  EXPECT_EQ(s.step(in).step.command, FlightCommand::None);
+  in.now_ms = 2000;
+  EXPECT_EQ(s.step(in).step.command, FlightCommand::None);
+  in.ranging_converged = true;
+  in.now_ms = 2020;
+  const SupervisorOutput o = s.step(in);
+  EXPECT_EQ(o.step.command, FlightCommand::Takeoff);
+  EXPECT_EQ(o.request, ServeRequest::None);  // an MD never serves
+  in.ranging_converged = false;  // a flight in progress is not interrupted by a ranging gap
+  in.now_ms = 4020;
+  EXPECT_EQ(s.step(in).step.command, FlightCommand::GoTo);
 }
 
 TEST(FlightSequenceTest, TakeoffGoToLandThenOnGround) {
@@ -327,7 +480,7 @@ TEST(AppGlueTest, AppInitTakesTheDecksTwrSlotAndStartsItsTask) {
   EXPECT_TRUE(uwbTwrTagAlgorithm.isRangingOk());
   point_t p;
   EXPECT_FALSE(uwbTwrTagAlgorithm.getAnchorPosition(3, &p));
-  // A poll with coordinates arrives: the tag answers with a delayed response.
+  // A poll with coordinates from AD3 arrives: the MD answers with a delayed response.
   uint8_t bytes[32];
   uwb::PollPayload pp;
   pp.sequence = 1;
@@ -349,6 +502,36 @@ TEST(AppGlueTest, AppInitTakesTheDecksTwrSlotAndStartsItsTask) {
   EXPECT_TRUE(dev.delayed);
   EXPECT_GE(wait, 1u);
   EXPECT_LE(wait, 10u);
+}
+
+TEST(AppGlueTest, TheAppStepFliesAnAdThroughTheCommanderAndServesWithTheEstimatorsPosition) {
+  fake::reset();
+  landlocParams.role = 1;
+  landlocParams.id = 2;
+  landlocParams.x = 2.0f;
+  landlocParams.y = 2.0f;
+  dwDevice_t dev;
+  LocoAlgorithm algo;
+  algo.init(&dev, app_config_from(landlocParams), nullptr, fake_clock);
+  RoleSupervisor s;
+  fake::estimate_m[0] = 2.05f;  // where the Crazyflie estimator says it landed
+  fake::estimate_m[1] = 1.93f;
+  const float* e = fake::estimate_m;
+  landlocParams.fly = 1;
+  app_step(s, algo, landlocParams, 0, e);
+  app_step(s, algo, landlocParams, 2000, e);
+  app_step(s, algo, landlocParams, 6000, e);
+  app_step(s, algo, landlocParams, 8000, e);
+  ASSERT_EQ(fake::commander.size(), 3u);
+  EXPECT_EQ(fake::commander[0], "takeoff(0.50,2.00,0.00,0.00)");
+  EXPECT_EQ(fake::commander[1], "goto(2.00,2.00,0.50,4.00)");
+  EXPECT_EQ(fake::commander[2], "land(0.00,2.00,0.00,0.00)");
+  app_step(s, algo, landlocParams, 8000 + kLandSettleMs, e);
+  algo.on_event(LocoEvent::Timeout);  // the deck's task takes the request up
+  ASSERT_TRUE(algo.serving());
+  EXPECT_FLOAT_EQ(algo.anchor_role()->position()[0], 2.05f);
+  EXPECT_FLOAT_EQ(algo.anchor_role()->position()[1], 1.93f);
+  EXPECT_EQ(algo.anchor_role()->config().index, 2);
 }
 
 }  // namespace

@@ -11,29 +11,39 @@
 
 landloc_params_t landlocParams = {
     .role = 0,
-    .id = 1,
-    .firstPeer = 10,
-    .peers = 1,
-    .method = 1,
+    .id = 10,
+    .anchors = 4,
+    .mds = 4,
+    .firstAd = 0,
+    .firstMd = 10,
     .fly = 0,
-    .periodMs = 10,
+    .serve = 0,
+    .posSrc = 0,
+    .reserved = 0,
+    .slotUs = 3000,
     .antDelay = 16436,
     .x = 0.0f,
     .y = 0.0f,
     .z = 0.0f,
-    .stdDev = 0.25f,
+    .stdDev = 0.10f,
     .height = 0.5f,
     .flyTime = 4.0f,
+    .startX = 0.0f,
+    .startY = 0.0f,
+    .startStd = 2.0f,
 };
 
 PARAM_GROUP_START(landloc)
 PARAM_ADD(PARAM_UINT8, role, &landlocParams.role)
 PARAM_ADD(PARAM_UINT8, id, &landlocParams.id)
-PARAM_ADD(PARAM_UINT8, firstPeer, &landlocParams.firstPeer)
-PARAM_ADD(PARAM_UINT8, peers, &landlocParams.peers)
-PARAM_ADD(PARAM_UINT8, method, &landlocParams.method)
+PARAM_ADD(PARAM_UINT8, anchors, &landlocParams.anchors)
+PARAM_ADD(PARAM_UINT8, mds, &landlocParams.mds)
+PARAM_ADD(PARAM_UINT8, firstAd, &landlocParams.firstAd)
+PARAM_ADD(PARAM_UINT8, firstMd, &landlocParams.firstMd)
 PARAM_ADD(PARAM_UINT8, fly, &landlocParams.fly)
-PARAM_ADD(PARAM_UINT16, periodMs, &landlocParams.periodMs)
+PARAM_ADD(PARAM_UINT8, serve, &landlocParams.serve)
+PARAM_ADD(PARAM_UINT8, posSrc, &landlocParams.posSrc)
+PARAM_ADD(PARAM_UINT16, slotUs, &landlocParams.slotUs)
 PARAM_ADD(PARAM_UINT16, antDelay, &landlocParams.antDelay)
 PARAM_ADD(PARAM_FLOAT, x, &landlocParams.x)
 PARAM_ADD(PARAM_FLOAT, y, &landlocParams.y)
@@ -41,4 +51,7 @@ PARAM_ADD(PARAM_FLOAT, z, &landlocParams.z)
 PARAM_ADD(PARAM_FLOAT, stdDev, &landlocParams.stdDev)
 PARAM_ADD(PARAM_FLOAT, height, &landlocParams.height)
 PARAM_ADD(PARAM_FLOAT, flyTime, &landlocParams.flyTime)
+PARAM_ADD(PARAM_FLOAT, startX, &landlocParams.startX)
+PARAM_ADD(PARAM_FLOAT, startY, &landlocParams.startY)
+PARAM_ADD(PARAM_FLOAT, startStd, &landlocParams.startStd)
 PARAM_GROUP_STOP(landloc)

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT
  * The app's Crazyflie parameters (group "landloc"), shared by the C file that registers them and
  * the C++ code that reads them. Written by the firmware's parameter task, read by the Loco deck
- * task and the app task; every field is at most 4 bytes and aligned, so each access is atomic. */
+ * task, the app task and the estimator task; every field is at most 4 bytes and aligned, so each
+ * access is atomic. */
 #ifndef LANDLOC_CF_PARAMS_H
 #define LANDLOC_CF_PARAMS_H
 
@@ -12,20 +13,27 @@ extern "C" {
 #endif
 
 typedef struct {
-  uint8_t role;       /* 0 tag (mission-drone: answers, feeds the estimator), 1 anchor (polls) */
-  uint8_t id;         /* USL node id (0..254; 255 is broadcast) */
-  uint8_t firstPeer;  /* an anchor polls firstPeer .. firstPeer + peers - 1 */
-  uint8_t peers;      /* number of peers an anchor polls (the MD count); 0: never polls */
-  uint8_t method;     /* 0 SS-TWR, 1 DS-TWR 3-way, 2 DS-TWR 4-way */
-  uint8_t fly;        /* 0 -> 1: take off, go to (x, y), land; 1 -> 0 in flight: land now */
-  uint16_t periodMs;  /* between two polls of an anchor */
-  uint16_t antDelay;  /* antenna delay in DW1000 ticks, applied to TX and RX */
-  float x;            /* an anchor's position, sent in its polls; the flight's target (x, y) */
+  uint8_t role;      /* 0 mission-drone (MD), 1 anchor-drone (AD) */
+  uint8_t id;        /* UWB id: AD_i = firstAd + i, MD_j = firstMd + j (255 is broadcast) */
+  uint8_t anchors;   /* M, the number of ADs */
+  uint8_t mds;       /* N, the number of MDs; at run time AD0 broadcasts a change (core/swarm) */
+  uint8_t firstAd;   /* UWB id of AD0 */
+  uint8_t firstMd;   /* UWB id of MD0 */
+  uint8_t fly;       /* 0 -> 1: fly the role's flight; 1 -> 0 in flight: land now */
+  uint8_t serve;     /* AD on the ground: 1 serves the MDs now (hand-placed anchor) */
+  uint8_t posSrc;    /* AD: position announced in the polls, 0 the estimator, 1 params x, y, z */
+  uint8_t reserved;
+  uint16_t slotUs;   /* TDMA slot (us), paper: 3000 */
+  uint16_t antDelay; /* antenna delay in DW1000 ticks, applied to TX and RX */
+  float x;           /* flight target (x, y): an AD's landing point, an MD's waypoint */
   float y;
-  float z;
-  float stdDev;       /* range standard deviation given to the estimator (m) */
-  float height;       /* flight height (m) */
-  float flyTime;      /* duration of the go-to (s) */
+  float z;           /* posSrc 1: the AD's announced z */
+  float stdDev;      /* range standard deviation handed to the estimator (m) */
+  float height;      /* flight height (m) */
+  float flyTime;     /* duration of the go-to (s) */
+  float startX;      /* OOT estimator: start position guess, */
+  float startY;
+  float startStd;    /* with this horizontal sigma (m; a few m = unknown) */
 } landloc_params_t;
 
 extern landloc_params_t landlocParams;
