@@ -238,6 +238,39 @@ TEST_F(LocoAlgorithmTest, MdCountChangeOnAd0GoesOutAsTheRolesBroadcastAndAFollow
   EXPECT_TRUE(air.side[1].algo.serving());
 }
 
+TEST_F(LocoAlgorithmTest, AnMdTakesOffOnceTheServingAdsRangesConvergedOnTheDecksOwnTimeline) {
+  // A one-AD swarm (M = 1, N = 1: a 3 ms round) through the deck tasks' loops: the AD serves
+  // after its request, the MD's ranges reach the queue, and once every anchor has delivered the
+  // take-off gate's ranges the MD's app step takes off through the commander.
+  Air air;
+  AppConfig ad = ad_config(0);
+  ad.anchors = 1;
+  AppConfig md = md_config(0);
+  md.anchors = 1;
+  QueueRangeSink sink;
+  air.side[0].algo.init(&air.side[0].dev, ad, nullptr, fake_clock);
+  air.side[1].algo.init(&air.side[1].dev, md, &sink, fake_clock);
+  air.side[0].algo.request_serve(kAd0Position);
+  air.side[0].timeout();
+  air.run();
+  landloc_params_t p = landlocParams;
+  p.role = 0;
+  p.anchors = 1;
+  p.fly = 1;
+  RoleSupervisor supervisor;
+  const float estimate[3] = {0.0f, 0.0f, 0.0f};
+  app_step(supervisor, air.side[1].algo, p, 0, estimate);
+  EXPECT_TRUE(fake::commander.empty());  // no ranges yet: stays on the ground
+  air.advance(fake::now_s + 0.2);
+  const uint32_t ranges = air.side[1].algo.mission_role()->ranges_from(0);
+  EXPECT_GE(ranges, 50u);  // ≈ one per 3 ms round, minus the ms rounding of the deck's waits
+  EXPECT_EQ(fake::distances.size(), ranges);
+  EXPECT_TRUE(air.side[1].algo.ranging_converged(20));
+  app_step(supervisor, air.side[1].algo, p, 20, estimate);
+  ASSERT_EQ(fake::commander.size(), 1u);
+  EXPECT_EQ(fake::commander[0], "takeoff(0.50,2.00,0.00,0.00)");
+}
+
 TEST_F(LocoAlgorithmTest, SoftwareTimeoutOnlyOnceCoresDeadlinePassed) {
   dwDevice_t dev;
   LocoAlgorithm algo;
