@@ -40,9 +40,6 @@ RoleSupervisor g_supervisor;
 constexpr uint16_t kAppStackWords = 300;  // the flight loop only
 constexpr UBaseType_t kAppPriority = 1;   // as CONFIG_APP_PRIORITY's default
 constexpr TickType_t kFlightLoopTicks = 20;  // 20 ms at the firmware's 1 kHz tick
-// An MD takes off once every anchor has delivered this many ranges (≈ 1 s of rounds at 48 ms
-// with 4 MDs: the simulator's MDs converge on the ground within 2 s, sim/mission.cpp).
-constexpr uint32_t kConvergedRanges = 20;
 
 uint64_t clock_us() { return usecTimestamp(); }
 
@@ -83,7 +80,7 @@ SupervisorInputs supervisor_inputs(const landloc_params_t& p, const LocoAlgorith
   in.fly = p.fly != 0;
   in.serve = p.serve != 0;
   in.serving = algo.serving();
-  in.ranging_converged = algo.ranging_converged(kConvergedRanges);
+  in.ranging_converged = algo.converged();
   in.position_from_params = p.posSrc == 1;
   for (int i = 0; i < 3; ++i) in.estimate_m[i] = estimate_m[i];
   in.param_position_m[0] = p.x;

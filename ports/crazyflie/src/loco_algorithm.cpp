@@ -56,6 +56,12 @@ void LocoAlgorithm::build() {
   deadline_armed_ = false;
   ++counters_.rebuilds;
   arm(node_->resume(radio_));
+  snapshot();
+}
+
+void LocoAlgorithm::snapshot() {
+  serving_.store(ad_ != nullptr && ad_->running(), std::memory_order_release);
+  converged_.store(ranging_converged(config_.converged_ranges), std::memory_order_release);
 }
 
 bool LocoAlgorithm::exchange_running() const {
@@ -137,6 +143,7 @@ uint32_t LocoAlgorithm::on_event(LocoEvent event) {
   }
   if (deliver) arm(handler().on_event(radio_, ev));
   take_requests();
+  snapshot();
   return next_wait_ms();
 }
 

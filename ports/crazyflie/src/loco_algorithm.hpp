@@ -52,6 +52,9 @@ struct AppConfig {
   uint8_t first_md_id = 10;
   uint32_t slot_us = 3000;
   float range_std_dev_m = 0.10f;  // what the MD tells the estimator
+  // An MD's take-off gate: every anchor has delivered this many ranges (≈ 1 s of rounds with
+  // 4 ADs × 4 MDs × 3 ms; the simulator's MDs converge on the ground within 2 s, sim/mission.cpp).
+  uint32_t converged_ranges = 20;
   Dw1000RadioConfig radio{};
   uwb::TwrConfig twr{};
   // The AD's index i (id − first_ad_id); valid() requires 0 ≤ i < anchors for an AD.
@@ -91,7 +94,10 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   void request_stop();
 
   bool initialized() const { return node_ != nullptr; }
-  bool serving() const { return ad_ != nullptr && ad_->running(); }
+  // For other tasks (the app task): snapshots the deck's task takes after every event, so they
+  // never read the roles while the deck's task rebuilds them.
+  bool serving() const { return serving_.load(std::memory_order_acquire); }
+  bool converged() const { return converged_.load(std::memory_order_acquire); }
   const AppConfig& config() const { return config_; }
   const AlgorithmCounters& counters() const { return counters_; }
   const uwb::Node* node() const { return node_; }
@@ -99,8 +105,8 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   const swarm::MissionDroneRole* mission_role() const { return md_; }
   Dw1000Radio& radio() { return radio_; }
 
-  // An MD: anchors heard (for the deck's getAnchorPosition / getAnchorIdList), and whether every
-  // anchor of the swarm has delivered at least `min_ranges` ranges (the app's take-off gate).
+  // An MD (deck's task): anchors heard (for the deck's getAnchorPosition / getAnchorIdList), and
+  // whether every anchor of the swarm has delivered at least `min_ranges` ranges.
   bool anchor_position(uint8_t anchor_id, float out_m[3]) const;
   uint8_t anchor_ids(uint8_t* out, int max_count) const;
   bool ranging_converged(uint32_t min_ranges) const;
@@ -114,6 +120,7 @@ class LocoAlgorithm final : public uwb::RangingObserver {
  private:
   void build();
   void take_requests();
+  void snapshot();
   uwb::EventHandler& handler();
   void arm(uwb::TimeoutUs timeout_us);
   uint32_t next_wait_ms() const;
@@ -141,6 +148,8 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   uint8_t md_count_param_ = 0;  // the MD count of the parameters last seen
   // Requests from the app task: the position is written before the flag is released.
   std::atomic<uint8_t> request_{0};  // 0 none, 1 serve, 2 stop
+  std::atomic<bool> serving_{false};
+  std::atomic<bool> converged_{false};
   float requested_position_m_[3] = {0.0f, 0.0f, 0.0f};
   AlgorithmCounters counters_{};
   uint32_t ranges_ok_ = 0;
