@@ -134,6 +134,9 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
   double tof_height_m = 0.0;
   double sq = 0, sq_xy = 0, sq_z = 0;
   for (const Item& it : items) {
+    const double t_log_s = static_cast<double>(it.t - t0) * 1e-6;
+    if (t_log_s < cfg.from_s) continue;
+    if (t_log_s > cfg.to_s) break;
     const Stream& s = streams[it.stream];
     const auto v = [&](int k) { return (*s.cols[k])[it.index]; };
     const auto t_us = static_cast<uint32_t>(it.t - t0);
@@ -173,7 +176,7 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
       }
       case kRange: {
         const auto a = cfg.anchors.find(static_cast<int>(v(0)));
-        if (!initialised || a == cfg.anchors.end()) break;
+        if (!initialised || !cfg.use_uwb || a == cfg.anchors.end()) break;
         est::RangeMeasurement m;
         for (int k = 0; k < 3; ++k) m.anchor_m[k] = static_cast<float>(a->second[k]);
         m.distance_m = static_cast<float>(v(1));
@@ -185,7 +188,7 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
       case kTdoa: {
         const auto a0 = cfg.anchors.find(static_cast<int>(v(0)));
         const auto a1 = cfg.anchors.find(static_cast<int>(v(1)));
-        if (!initialised || a0 == cfg.anchors.end() || a1 == cfg.anchors.end()) break;
+        if (!initialised || !cfg.use_uwb || a0 == cfg.anchors.end() || a1 == cfg.anchors.end()) break;
         if (tof_height_m < cfg.tdoa_min_height_m) break;
         est::TdoaMeasurement m;
         for (int k = 0; k < 3; ++k) {

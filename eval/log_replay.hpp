@@ -32,6 +32,11 @@ struct ReplayConfig {
   bool flow_swap_axes = true;
   float flow_x_sign = -1.0f, flow_y_sign = -1.0f;
   bool use_tof = true;
+  bool use_uwb = true;  // false: IMU, flow and ToF only (dead reckoning)
+  // Only the records in [from_s, to_s] of log time (from its first record); with init_from_truth
+  // the first pose at or after from_s starts the filter.
+  double from_s = 0.0;
+  double to_s = 1e300;
   // The ToF reads from the deck below the body origin, the estimate is the tag antenna 0.09 m above
   // it: add the tag's lever arm to each reading (off: the reading is taken as the tag's height).
   bool tof_from_tag = false;

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// Dead reckoning on IMU, flow and ToF (what an automatic-landing AD flies on), measured the same
+// way on the real UTIL flights and on a simulated flight's uSD log. The figures (README "Checked
+// against real data"): the real Crazyflies drift about twice as far per metre flown as the
+// simulated one — a gap of the flight models that the swarm issue keeps open.
+#include "eval/dead_reckoning.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "io/sim_log/sim_usd_log.hpp"
+#include "io/usd_log_reader.hpp"
+#include "sim/mission.hpp"
+
+namespace landloc::eval {
+namespace {
+
+const std::string kUtil = std::string(LANDLOC_SHARED_DATA) + "/util/";
+
+double real_drift(const std::string& log) {
+  const auto read = io::read_usd_log_file(kUtil + log);
+  EXPECT_TRUE(read.ok()) << read.error.message;
+  const auto w = dead_reckoning_drift(read.log, ReplayConfig{}, 6.0, 1.0);
+  EXPECT_GT(w.size(), 25u);
+  return drift_per_metre(w);
+}
+
+TEST(DeadReckoning, RealFlightsDriftAboutSixteenCentimetresPerMetre) {
+  const double d3 = real_drift("tdoa3-flight-0425-traj13/0425-traj13");
+  const double d2 = real_drift("tdoa2-flight-0425-traj1/0425-traj1");
+  ::testing::Test::RecordProperty("tdoa3_drift_per_m", std::to_string(d3));
+  ::testing::Test::RecordProperty("tdoa2_drift_per_m", std::to_string(d2));
+  EXPECT_NEAR(d3, 0.177, 0.04);  // measured 0.177 (6 s windows, 3.6 m flown on average)
+  EXPECT_NEAR(d2, 0.158, 0.04);  // measured 0.158
+}
+
+TEST(DeadReckoning, TheSimulatedCrazyflieDriftsLessThanTheRealOnes) {
+  sim::MissionConfig c;
+  c.system = sim::System::IdealLanding;
+  c.circle_duration_s = 20.0;
+  c.record_md_sensors = true;
+  const sim::MissionResult r = sim::run_mission(c);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  ReplayConfig cfg;
+  cfg.tag_offset_m.setZero();  // the simulated tag sits at the body origin
+  const io::UsdLog log = io::usd_log_of(r.mds[0].sensors, r.mds[0].range_log);
+  const auto w = dead_reckoning_drift(log, cfg, 6.0, 1.0);
+  ASSERT_GT(w.size(), 10u);
+  const double d = drift_per_metre(w);
+  ::testing::Test::RecordProperty("sim_drift_per_m", std::to_string(d));
+  EXPECT_GT(d, 0.02);   // it does drift: the flow and IMU models are not perfect
+  EXPECT_LT(d, 0.13);   // measured 0.07–0.09 — about half the real flights' 0.16–0.18
+}
+
+}  // namespace
+}  // namespace landloc::eval
