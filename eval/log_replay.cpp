@@ -27,6 +27,20 @@ const std::vector<double>* col(const io::EventLog* ev, const char* name) { retur
 
 }  // namespace
 
+double flow_record_interval_s(double gap_s, double median_gap_s) {
+  return median_gap_s > 0.0 && gap_s > 1.5 * median_gap_s ? median_gap_s : gap_s;
+}
+
+double median_flow_gap_s(const io::EventLog& flow) {
+  const auto& t = flow.timestamps_us();
+  std::vector<double> gaps;
+  for (size_t i = 1; i < t.size(); ++i) gaps.push_back(static_cast<double>(t[i] - t[i - 1]) * 1e-6);
+  if (gaps.empty()) return 0.0;
+  const auto mid = gaps.begin() + static_cast<long>(gaps.size() / 2);
+  std::nth_element(gaps.begin(), mid, gaps.end());
+  return *mid;
+}
+
 bool load_anchors_csv(const std::string& path, std::map<int, Eigen::Vector3d>* out, std::string* error) {
   std::ifstream in(path);
   if (!in) {
@@ -131,6 +145,7 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
   est::ImuSample imu;
   bool have_accel = false;
   uint64_t last_flow_t = 0;
+  const double flow_median_gap_s = flow ? median_flow_gap_s(*flow) : 0.0;
   double tof_height_m = 0.0;
   double sq = 0, sq_xy = 0, sq_z = 0;
   for (const Item& it : items) {
@@ -154,11 +169,12 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
         last_flow_t = it.t;
         if (!initialised || prev == 0 || it.t - prev > 100000) break;  // first sample or a gap: no interval
         est::FlowMeasurement f;
-        f.dt_s = static_cast<float>(it.t - prev) * 1e-6f;
+        f.dt_s = static_cast<float>(flow_record_interval_s(static_cast<double>(it.t - prev) * 1e-6, flow_median_gap_s));
         const float dx = static_cast<float>(v(cfg.flow_swap_axes ? 1 : 0));
         const float dy = static_cast<float>(v(cfg.flow_swap_axes ? 0 : 1));
         f.dpixel_x = cfg.flow_x_sign * kFlowScale * dx;
         f.dpixel_y = cfg.flow_y_sign * kFlowScale * dy;
+        f.std_px = cfg.flow_std_px;
         e.add_flow(f, t_us);
         break;
       }

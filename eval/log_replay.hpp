@@ -20,6 +20,15 @@ namespace landloc::eval {
 // states when the replay switches them on: calibrated there, evaluated on log00.
 inline constexpr float kLpsTwrOffsetM = -0.26f;
 
+// The interval one estFlow record covers. The Flow deck reads the PMW3901 every 10 ms and each
+// reading holds the motion since the previous read, but the uSD logger drops records: in the UTIL
+// logs 21 % of the intervals are 20–50 ms (e.g. 0425-traj13: 2 784 of 10 ms, 512 of 20 ms, 65 of
+// 30 ms). Taking the gap as the interval then reads every record after a drop as slower motion:
+// fitted against mocap, the flow came out 0.77–0.81 of the model (README "Replay"). So a gap of
+// more than 1.5 typical intervals counts as one typical interval (the log's median).
+double flow_record_interval_s(double gap_s, double median_gap_s);
+double median_flow_gap_s(const io::EventLog& flow);
+
 struct ReplayConfig {
   std::map<int, Eigen::Vector3d> anchors;  // id → position (m), e.g. from util/surveys/anchors_*.csv
   // Tag antenna relative to the body origin, body frame (shared/data/README §2: UTIL's ESKF value).
@@ -31,6 +40,10 @@ struct ReplayConfig {
   // 0425-traj13 against mocap). swap: body x from deltaY, body y from deltaX.
   bool flow_swap_axes = true;
   float flow_x_sign = -1.0f, flow_y_sign = -1.0f;
+  // The estimator's flow σ (scaled units, measurements.hpp): the robust σ of the UTIL flights' flow
+  // about the mocap-predicted flow, 0.145 / 0.120 (TDoA3 x / y) and 0.153 / 0.121 (TDoA2), mean
+  // 0.135 (eval/flow_residuals, tests/eval/flow_residuals_test.cpp); the stock 2 raw counts is 0.2.
+  float flow_std_px = 0.135f;
   bool use_tof = true;
   bool use_uwb = true;  // false: IMU, flow and ToF only (dead reckoning)
   // Only the records in [from_s, to_s] of log time (from its first record); with init_from_truth

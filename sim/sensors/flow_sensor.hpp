@@ -25,12 +25,14 @@ struct FlowSensorParams {
   // Units: the estimator's (measurements.hpp), i.e. the deck's raw PMW3901 counts × 0.1 (the
   // Crazyflie's FLOW_RESOLUTION). The chip reports whole raw counts, so readings come in steps of
   // 0.1 with the remainder carried to the next read (the chip accumulates motion between reads).
-  // Noise: 0.2 per reading, the 2 raw counts σ of the Crazyflie's flow model (REFERENCE.md §4) —
-  // the only figure at hand; the estimator is told the same σ.
-  double noise_px = 0.2;
+  // Noise: 0.135 per reading, the robust σ of the real Flow deck's readings about the mocap-
+  // predicted flow on the UTIL flights (eval/flow_residuals: 0.120–0.153 per axis, slope 1.01–1.02
+  // against the model, so the model's constants hold); the Crazyflie's stock σ is 2 raw counts
+  // (0.2, REFERENCE.md §4). The estimator is told the same σ.
+  double noise_px = 0.135;
   bool integer_counts = true;       // quantise to whole raw counts (steps of count_step_px)
   double count_step_px = 0.1;       // one raw count
-  double reported_std_px = 0.2;     // what the measurement tells the EKF: 2 raw counts × 0.1
+  double reported_std_px = 0.135;   // what the measurement tells the EKF: the measured σ
   double min_height_m = 0.1;        // no data below: out of focus (the EKF floors z at 0.1 m, §4)
   double scale_error_sigma = 0.03;  // per-drone scale error drawn from N(0, σ) (assumed: a few %)
   std::optional<double> scale_error;  // if set, used as is instead of being drawn

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Dead reckoning on IMU, flow and ToF (what an automatic-landing AD flies on), measured the same
-// way on the real UTIL flights and on a simulated flight's uSD log. The figures (README "Checked
-// against real data"): the real Crazyflies drift about twice as far per metre flown as the
-// simulated one — a gap of the flight models that the swarm issue keeps open.
+// way on the real UTIL flights and on a simulated flight's uSD log (README "Checked against real
+// data"): a few centimetres per metre flown on both. Before the replay counted a dropped logger
+// record as one 10 ms reading (eval/log_replay.hpp), the real flights seemed to drift 0.16–0.18 m/m.
 #include "eval/dead_reckoning.hpp"
 
 #include <gtest/gtest.h>
@@ -26,16 +26,16 @@ double real_drift(const std::string& log) {
   return drift_per_metre(w);
 }
 
-TEST(DeadReckoning, RealFlightsDriftAboutSixteenCentimetresPerMetre) {
+TEST(DeadReckoning, RealFlightsDriftAFewCentimetresPerMetre) {
   const double d3 = real_drift("tdoa3-flight-0425-traj13/0425-traj13");
   const double d2 = real_drift("tdoa2-flight-0425-traj1/0425-traj1");
   ::testing::Test::RecordProperty("tdoa3_drift_per_m", std::to_string(d3));
   ::testing::Test::RecordProperty("tdoa2_drift_per_m", std::to_string(d2));
-  EXPECT_NEAR(d3, 0.177, 0.04);  // measured 0.177 (6 s windows, 3.6 m flown on average)
-  EXPECT_NEAR(d2, 0.158, 0.04);  // measured 0.158
+  EXPECT_NEAR(d3, 0.043, 0.015);  // measured 0.043 (6 s windows, 3.6 m flown on average)
+  EXPECT_NEAR(d2, 0.033, 0.015);  // measured 0.033
 }
 
-TEST(DeadReckoning, TheSimulatedCrazyflieDriftsLessThanTheRealOnes) {
+TEST(DeadReckoning, TheSimulatedCrazyflieDriftsAlike) {
   sim::MissionConfig c;
   c.system = sim::System::IdealLanding;
   c.circle_duration_s = 20.0;
@@ -50,7 +50,7 @@ TEST(DeadReckoning, TheSimulatedCrazyflieDriftsLessThanTheRealOnes) {
   const double d = drift_per_metre(w);
   ::testing::Test::RecordProperty("sim_drift_per_m", std::to_string(d));
   EXPECT_GT(d, 0.02);   // it does drift: the flow and IMU models are not perfect
-  EXPECT_LT(d, 0.13);   // measured 0.07–0.09 — about half the real flights' 0.16–0.18
+  EXPECT_LT(d, 0.10);   // measured 0.063 (its flow scale error is drawn, σ 3 %; the real drone's is 1–2 %)
 }
 
 }  // namespace

@@ -49,8 +49,8 @@ TEST(EvalReplayBias, StaticTwrLogRangeBias) {
   const ReplayResult without = replay(kLog00, off), with = replay(kLog00, range_bias);
   RecordProperty("rmse_xy_without_m", std::to_string(without.rmse_xy_m));
   RecordProperty("rmse_xy_with_m", std::to_string(with.rmse_xy_m));
-  EXPECT_NEAR(without.rmse_xy_m, 0.178, 0.005);  // the stock figure (README)
-  EXPECT_LT(with.rmse_xy_m, 0.06);               // measured 0.039 m
+  EXPECT_NEAR(without.rmse_xy_m, 0.177, 0.005);  // the stock figure (README)
+  EXPECT_LT(with.rmse_xy_m, 0.06);               // measured 0.037 m
   EXPECT_LT(with.rmse_z_m, 0.17);                // measured 0.157 m (unchanged: z comes from ToF)
   // Each anchor's estimated bias near its median residual of data/README §7 (computed from the
   // mocap; used here only to check, not to set anything).
@@ -65,7 +65,7 @@ TEST(EvalReplayBias, StaticTwrLogRangeBiasWithoutTheCalibratedPriorDoesNotHelp) 
   // Prior mean 0: on a static log one position plus one bias per anchor fit any ranges
   // (data/README §3), so the states cannot find the common offset themselves.
   const ReplayResult r = replay(kLog00, [](ReplayConfig& c) { c.estimator.bias.range = true; });
-  EXPECT_GT(r.rmse_xy_m, 0.17);  // measured 0.188 m (stock 0.178 m)
+  EXPECT_GT(r.rmse_xy_m, 0.17);  // measured 0.185 m (stock 0.177 m)
   EXPECT_LT(r.rmse_xy_m, 0.25);
 }
 
@@ -73,18 +73,18 @@ TEST(EvalReplayBias, TdoaFlightsRangeBias) {
   const ReplayResult t3 = replay(kTdoa3, range_bias), t2 = replay(kTdoa2, range_bias);
   RecordProperty("tdoa3_rmse_xy_m", std::to_string(t3.rmse_xy_m));
   RecordProperty("tdoa2_rmse_xy_m", std::to_string(t2.rmse_xy_m));
-  EXPECT_LT(t3.rmse_xy_m, 0.16);  // measured 0.152 m (stock 0.165 m): helps
+  EXPECT_LT(t3.rmse_xy_m, 0.16);  // measured 0.151 m (stock 0.168 m): helps
   EXPECT_LT(t3.rmse_z_m, 0.14);   // measured 0.131 m
-  EXPECT_GT(t2.rmse_xy_m, 0.18);  // measured 0.241 m (stock 0.131 m): hurts TDoA2
-  EXPECT_LT(t2.rmse_xy_m, 0.30);
+  EXPECT_GT(t2.rmse_xy_m, 0.18);  // measured 0.270 m (stock 0.145 m): hurts TDoA2
+  EXPECT_LT(t2.rmse_xy_m, 0.33);
   EXPECT_LT(t2.rmse_z_m, 0.14);   // measured 0.129 m
 }
 
 TEST(EvalReplayBias, AccelBiasWithTheThrustAxisModelChangesLittle) {
   const ReplayResult t3 = replay(kTdoa3, accel_bias), t2 = replay(kTdoa2, accel_bias), l0 = replay(kLog00, accel_bias);
-  EXPECT_NEAR(t3.rmse_xy_m, 0.166, 0.01);  // stock 0.165 m
-  EXPECT_NEAR(t2.rmse_xy_m, 0.131, 0.01);  // stock 0.131 m
-  EXPECT_NEAR(l0.rmse_xy_m, 0.178, 0.01);  // stock 0.178 m
+  EXPECT_NEAR(t3.rmse_xy_m, 0.168, 0.01);  // stock 0.168 m
+  EXPECT_NEAR(t2.rmse_xy_m, 0.146, 0.01);  // stock 0.145 m
+  EXPECT_NEAR(l0.rmse_xy_m, 0.177, 0.01);  // stock 0.177 m
   EXPECT_LT(std::abs(t3.accel_bias_mps2.z()), 0.2);  // within its prior σ
 }
 
@@ -94,12 +94,12 @@ TEST(EvalReplayBias, AccelBiasKeepsTheFullAccelerometerModelFromDivergingButNotB
   const ReplayResult l0_bias = replay(kLog00, full_accel_with_bias);
   RecordProperty("tdoa2_full_xy_m", std::to_string(t2_full.rmse_xy_m));
   RecordProperty("tdoa2_full_bias_xy_m", std::to_string(t2_bias.rmse_xy_m));
-  EXPECT_GT(t2_full.rmse_xy_m, 2.0);   // measured 8.74 m: diverges
-  EXPECT_LT(t2_bias.rmse_xy_m, 0.60);  // measured 0.472 m
-  EXPECT_GT(t2_bias.rmse_xy_m, 0.20);  // still far worse than thrust-axis (0.131 m)
-  EXPECT_LT(t3_bias.rmse_xy_m, 0.19);  // measured 0.175 m (full 0.179, thrust-axis 0.165)
-  EXPECT_LT(t3_full.rmse_xy_m, 0.20);  // measured 0.179 m
-  EXPECT_LT(l0_bias.rmse_xy_m, 0.19);  // measured 0.178 m
+  EXPECT_GT(t2_full.rmse_xy_m, 2.0);   // measured 8.89 m: diverges
+  EXPECT_LT(t2_bias.rmse_xy_m, 0.50);  // measured 0.363 m
+  EXPECT_GT(t2_bias.rmse_xy_m, 0.20);  // still far worse than thrust-axis (0.145 m)
+  EXPECT_LT(t3_bias.rmse_xy_m, 0.20);  // measured 0.184 m (full 0.189, thrust-axis 0.168)
+  EXPECT_LT(t3_full.rmse_xy_m, 0.21);  // measured 0.189 m
+  EXPECT_LT(l0_bias.rmse_xy_m, 0.19);  // measured 0.177 m
   // In flight the fitted horizontal "bias" is metres per second squared, not a sensor offset
   // (≈ 20 mg): what the full model misses there is not a constant.
   EXPECT_GT(t2_bias.accel_bias_mps2.head<2>().norm(), 0.5);
@@ -113,14 +113,14 @@ TEST(EvalReplayBias, TofLeverArmRemovesMostOfTheHeightError) {
   EXPECT_LT(t3.rmse_z_m, 0.06);   // measured 0.041 m (stock 0.131 m)
   EXPECT_LT(t2.rmse_z_m, 0.06);   // measured 0.039 m (stock 0.129 m)
   EXPECT_LT(l0.rmse_z_m, 0.09);   // measured 0.067 m (stock 0.157 m)
-  EXPECT_LT(t3.rmse_xy_m, 0.18);  // measured 0.167 m (stock 0.165 m)
-  EXPECT_LT(t2.rmse_xy_m, 0.15);  // measured 0.137 m (stock 0.131 m)
-  EXPECT_LT(l0.rmse_xy_m, 0.19);  // measured 0.175 m
+  EXPECT_LT(t3.rmse_xy_m, 0.19);  // measured 0.175 m (stock 0.168 m)
+  EXPECT_LT(t2.rmse_xy_m, 0.17);  // measured 0.153 m (stock 0.145 m)
+  EXPECT_LT(l0.rmse_xy_m, 0.19);  // measured 0.177 m
   const ReplayResult both = replay(kLog00, [](ReplayConfig& c) {
     c.tof_from_tag = true;
     range_bias(c);
   });
-  EXPECT_LT(both.rmse_3d_m, 0.10);  // measured 0.081 m (stock 0.238 m)
+  EXPECT_LT(both.rmse_3d_m, 0.10);  // measured 0.080 m (stock 0.237 m)
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ TEST(FlowSensor, MeanIsTheFlowModelWithTheScaleError) {
     ASSERT_TRUE(m);
     EXPECT_NEAR(m->dpixel_x * 10.0f, std::round(m->dpixel_x * 10.0f), 1e-3f);  // whole raw counts (0.1)
     EXPECT_FLOAT_EQ(m->dt_s, 0.01f);
-    EXPECT_FLOAT_EQ(m->std_px, 0.2f);  // 2 raw counts × 0.1
+    EXPECT_FLOAT_EQ(m->std_px, 0.135f);  // the real Flow deck's measured σ (flow_sensor.hpp)
     sx += m->dpixel_x;
     sy += m->dpixel_y;
     sxx += (m->dpixel_x - expect_x) * (m->dpixel_x - expect_x);
@@ -34,8 +34,8 @@ TEST(FlowSensor, MeanIsTheFlowModelWithTheScaleError) {
   // The mean to ±0.01 px (the carried remainder keeps it exact up to the noise walk).
   EXPECT_NEAR(sx / n, expect_x, 0.01);
   EXPECT_NEAR(sy / n, expect_y, 0.01);
-  // Per reading: the 0.2 px noise plus twice the variance of a remainder uniform over ±0.05 px.
-  EXPECT_NEAR(std::sqrt(sxx / n), std::sqrt(0.2 * 0.2 + 2.0 * 0.01 / 12.0), 0.01);
+  // Per reading: the 0.135 px noise plus twice the variance of a remainder uniform over ±0.05 px.
+  EXPECT_NEAR(std::sqrt(sxx / n), std::sqrt(0.135 * 0.135 + 2.0 * 0.01 / 12.0), 0.01);
 }
 
 TEST(FlowSensor, WholeCountsCarryTheRemainderSoTheSumTracksTheMotion) {
