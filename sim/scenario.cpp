@@ -26,16 +26,28 @@ class Reader {
     error_ = s.str();
   }
 
-  // Every key of `map` must be one of `known`; `where` names the map in messages.
+  // Every key of `map` must be one of `known`, and given once; `where` names the map in messages.
   void only_keys(const YAML::Node& map, const std::string& where, const std::vector<std::string>& known) {
+    std::map<std::string, int> seen_on_line;
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      // A YAML key can be a map or a list ("? {a: 1}\n: 2"); as<std::string>() would throw on it
+      // and end the program (found by fuzz/scenario_parser_fuzz.cpp).
+      if (!kv.first.IsScalar()) {
+        fail(kv.first, where.empty() ? "(key)" : where + ".(key)",
+             std::string("a key must be a name, got a ") + kind(kv.first));
+        continue;
+      }
+      const std::string k = kv.first.Scalar();
+      const std::string name = where.empty() ? k : where + "." + k;
+      // yaml-cpp keeps both copies of a repeated key and lookups see the first: say so instead.
+      const auto [first, inserted] = seen_on_line.emplace(k, kv.first.Mark().line + 1);
+      if (!inserted) fail(kv.first, name, "given twice (first on line " + std::to_string(first->second) + ")");
       bool found = false;
       for (const auto& n : known) found = found || n == k;
       if (!found) {
         std::string list;
         for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-        fail(kv.first, where.empty() ? k : where + "." + k, "unknown key (known: " + list + ")");
+        fail(kv.first, name, "unknown key (known: " + list + ")");
       }
     }
   }

@@ -89,7 +89,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system: lps\nfaults:\n  asl_leader_failure: true\n", "faults.asl_leader_failure", 3},  // no ASL in LPS
         BadCase{"system: lps\nmission_drones: 1\nfaults:\n  late_md_join_s: 5\n", "faults.late_md_join_s", 4},
         BadCase{"- system: lps\n", "map", 1},                                             // not a map at all
-        BadCase{"system: lps\ncircle: {radius_m: 1.5\n", "YAML", 3}));  // broken YAML: where the parser stopped
+        BadCase{"system: lps\ncircle: {radius_m: 1.5\n", "YAML", 3},  // broken YAML: where the parser stopped
+        // Found by fuzz/scenario_parser_fuzz.cpp: a map as a key used to end the program.
+        BadCase{"system: lps\n? {seed: 1}\n: 2\n", "key must be a name", 2},
+        BadCase{"system: lps\ncircle:\n  ? [radius_m]\n  : 1.5\n", "circle.(key)", 3},
+        BadCase{"system: lps\nseed: 1\nseed: 2\n", "seed: given twice (first on line 2)", 3},  // which one?
+        BadCase{"system: lps\ntdma: {slot_us: 3000, slot_us: 9000}\n", "tdma.slot_us", 2}));
+
+TEST(Scenario, TheFuzzersMapKeyIsAnErrorNotACrash) {
+  // The input fuzz/scenario_parser_fuzz.cpp crashed on (an uncaught YAML::TypedBadConversion).
+  const ScenarioResult r = parse_scenario(
+      "%YAML 1.2\n---\nsyst*em:: anlos_probabilitynd`ng\"   # quoted\nmission_drones: !!int 00\n? seed: 0x10\n"
+      "ciRcle:\n  radius_m: &r 1.5e0\n  height_m: 0\n  mean_sp...\n",
+      "s.yaml");
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("s.yaml:3:"), std::string::npos) << r.error;
+}
 
 TEST(Scenario, AMissingFileIsNamed) {
   const ScenarioResult r = load_scenario("/nonexistent/dir/x.yaml");
