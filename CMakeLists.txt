@@ -4,6 +4,7 @@ project(landloc VERSION 0.1.0 LANGUAGES CXX)
 
 option(LANDLOC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LANDLOC_BUILD_BENCH "Build the benchmarks" ON)
+option(LANDLOC_FUZZ "Build the libFuzzer targets in fuzz/ (clang) and only what they link" OFF)
 
 # Host code (sim/, eval/, apps/, tests) is C++20; core/ sets C++17 on its own target.
 set(CMAKE_CXX_STANDARD 20)
@@ -21,6 +22,22 @@ if(LANDLOC_SANITIZE)
   # vptr checks need RTTI, which core/ never has (firmware rule): all other UBSan checks stay on.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
+if(LANDLOC_FUZZ)
+  # Coverage instrumentation for libFuzzer in every library the fuzzers link; the fuzz targets
+  # themselves add -fsanitize=fuzzer (fuzz/CMakeLists.txt). No vptr check: core/ has no RTTI.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LANDLOC_FUZZ needs clang (libFuzzer): use the 'fuzz' preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+  add_subdirectory(core)
+  add_subdirectory(sim)
+  add_subdirectory(io)
+  enable_testing()
+  add_subdirectory(fuzz)
+  return()
 endif()
 
 add_subdirectory(core)

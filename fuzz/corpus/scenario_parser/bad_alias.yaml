@@ -1,0 +1,3 @@
+system: automatic-landing
+base: &b {slot_us: 3000}
+tdma: *b

@@ -1,0 +1,3 @@
+system: lps
+seed: 1
+seed: 2

@@ -1,0 +1,3 @@
+system: lps
+mission_drones: [1, 2]
+seed: -1

@@ -1,0 +1,2 @@
+system: lps
+circle: {radius_m: 1.5

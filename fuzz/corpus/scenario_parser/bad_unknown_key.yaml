@@ -1,0 +1,3 @@
+system: lps
+channel:
+  noise: 0.1

@@ -1,0 +1,4 @@
+system: lps
+mission_drones: 4
+tdma:
+  slot_us: 2200

@@ -1,0 +1,3 @@
+system: lps
+---
+system: ideal-landing
