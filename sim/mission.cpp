@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/swarm/anchor_drone.hpp"
+#include "core/swarm/tdma_schedule.hpp"
 #include "sim/paper_layout.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
 
@@ -33,8 +34,8 @@ const char* to_string(System s) {
 MissionResult run_mission(const MissionConfig& cfg) {
   MissionResult out;
   out.system = cfg.system;
-  if (cfg.mission_drones < 1 || cfg.mission_drones > 16) {
-    out.error = "mission_drones must be between 1 and 16";
+  if (cfg.mission_drones < 1 || cfg.mission_drones > swarm::kMaxMissionDrones) {
+    out.error = "mission_drones must be between 1 and " + std::to_string(swarm::kMaxMissionDrones);
     return out;
   }
   if (!(cfg.circle_duration_s > 2 * kRampS + 1.0)) {

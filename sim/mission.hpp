@@ -34,7 +34,7 @@ struct FaultConfig {
 
 struct MissionConfig {
   System system = System::IdealLanding;
-  int mission_drones = 4;  // 1 … 16
+  int mission_drones = 4;  // 1 … swarm::kMaxMissionDrones (128)
   uint64_t seed = 1;
   ChannelParams channel{};
   // ADs are put down by hand at their take-off points: N(0, σ) per axis (assumed 5 cm). The

@@ -10,6 +10,8 @@
 #include <map>
 #include <sstream>
 
+#include "core/swarm/tdma_schedule.hpp"
+
 namespace landloc::sim {
 namespace {
 
@@ -157,7 +159,7 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
     in.fail(sys, "system", "must be ideal-landing, automatic-landing, self-localizing or lps, got '" +
                                (sys.IsScalar() ? sys.Scalar() : std::string("a non-scalar")) + "'");
   }
-  in.integer(root, "", "mission_drones", 1, 16, &c.mission_drones);
+  in.integer(root, "", "mission_drones", 1, swarm::kMaxMissionDrones, &c.mission_drones);
   in.integer(root, "", "seed", 0, std::numeric_limits<long long>::max(), &c.seed);
   YAML::Node s;
   if (in.section(root, "circle", &s)) {

@@ -3,7 +3,7 @@
 // value is an error naming the key, its line, and what was expected; nothing is guessed.
 //
 //   system: automatic-landing      # ideal-landing | automatic-landing | self-localizing | lps
-//   mission_drones: 4              # 1..16
+//   mission_drones: 4              # 1..128
 //   seed: 1
 //   circle:   {radius_m: 1.5, height_m: 0.8, mean_speed_mps: 0.95, duration_s: 30}
 //   anchors:  {placement_sigma_m: 0.05, cruise_height_m: 0.5, speed_mps: 0.5}

@@ -12,6 +12,7 @@
 #include "core/uwb/messaging.hpp"
 #include "core/uwb/node.hpp"
 #include "core/swarm/role_clock.hpp"
+#include "core/swarm/tdma_schedule.hpp"
 #include "core/uwb/ranging/twr_initiator.hpp"
 
 namespace landloc::swarm {
@@ -62,7 +63,7 @@ class AnchorDroneRole final : public uwb::EventHandler, public uwb::FrameMonitor
  private:
   bool leader() const { return config_.index == 0; }
   uint8_t ad_id(uint8_t i) const { return static_cast<uint8_t>(config_.first_ad_id + i); }
-  bool is_md(uint8_t id) const { return id >= config_.first_md_id && id < config_.first_md_id + 64; }
+  bool is_md(uint8_t id) const { return id >= config_.first_md_id && id - config_.first_md_id < kMaxMissionDrones; }
   uwb::TimeoutUs act(uwb::Radio& radio);
   void poll(uwb::Radio& radio, uint8_t md);
   void listen(uwb::Radio& radio, bool on);

@@ -8,6 +8,11 @@
 
 namespace landloc::swarm {
 
+// Largest swarm of mission-drones: MD_j has UWB id first_md_id + j (10 by default), which must stay
+// below the broadcast id 0xFF; 128 keeps ids well clear of it. With 4 ADs and 3 ms slots a round
+// then lasts 1.5 s, so the limit is the schedule's usefulness, not the id space.
+inline constexpr uint8_t kMaxMissionDrones = 128;
+
 struct TdmaSchedule {
   uint8_t anchors = 4;         // M
   uint8_t mission_drones = 4;  // N, changeable at run time by a broadcast
@@ -20,7 +25,9 @@ struct TdmaSchedule {
   }
   // Offset from the instant AD0 polled `md` at which AD `anchor` polls it (i · slot).
   constexpr uint32_t follow_delay_us(uint8_t anchor) const { return uint32_t{anchor} * slot_us; }
-  constexpr bool valid() const { return anchors > 0 && mission_drones > 0 && slot_us > 0; }
+  constexpr bool valid() const {
+    return anchors > 0 && mission_drones > 0 && mission_drones <= kMaxMissionDrones && slot_us > 0;
+  }
 };
 
 // Anchor self-localization acquisition (paper §IV-C): AD_i ranges with every AD_j, j > i, n_meas

@@ -63,7 +63,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system: lps\nmision_drones: 4\n", "mision_drones", 2},                   // misspelt key
         BadCase{"system: lps\nmission_drones: four\n", "mission_drones", 2},              // not a number
         BadCase{"system: lps\nmission_drones: 0\n", "mission_drones", 2},                 // too few
-        BadCase{"system: lps\nmission_drones: 17\n", "mission_drones", 2},                // too many
+        BadCase{"system: lps\nmission_drones: 129\n", "mission_drones", 2},               // too many
         BadCase{"system: lps\nmission_drones: 2.5\n", "mission_drones", 2},               // not an integer
         BadCase{"system: lps\nseed: -3\n", "seed", 2},                                    // negative seed
         BadCase{"system: lps\ncircle: 3\n", "circle", 2},                                 // section not a map
