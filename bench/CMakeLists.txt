@@ -18,3 +18,6 @@ include(${PROJECT_SOURCE_DIR}/ports/cortex-m4/mcu_bench.cmake OPTIONAL)
 
 add_executable(landloc_bench_vehicle vehicle_bench.cpp)
 target_link_libraries(landloc_bench_vehicle PRIVATE landloc_sim landloc_bench_results)
+
+add_executable(landloc_bench_swarm swarm_bench.cpp)
+target_link_libraries(landloc_bench_swarm PRIVATE landloc_sim landloc_eval landloc_bench_results)
