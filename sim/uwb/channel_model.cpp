@@ -69,16 +69,17 @@ ChannelSample ChannelModel::sample(uint32_t from, uint32_t to, const Eigen::Vect
   ChannelSample s;
   const double d = (p_to - p_from).norm();
   if (d > params_.max_range_m) return s;
-  auto it = link_rng_.find({from, to});
-  if (it == link_rng_.end()) it = link_rng_.emplace(std::make_pair(from, to), Rng::stream(seed_, {kNoiseKey, from, to})).first;
-  Rng& rng = it->second;
+  const uint64_t key = (uint64_t{from} << 32) | to;
+  auto it = links_.find(key);
+  if (it == links_.end()) it = links_.emplace(key, Link{Rng::stream(seed_, {kNoiseKey, from, to}), link_bias_m(from, to)}).first;
+  Rng& rng = it->second.rng;
   // Draw loss and noise every time, so one link's sequence does not depend on other outcomes.
   const bool lost = rng.bernoulli(params_.packet_loss);
   const double noise = rng.normal(0.0, params_.rx_noise_sigma_m);
   if (lost) return s;
   double excess = 0.0;
   s.nlos = nlos_at(from, to, t, &excess);
-  s.error_m = noise + link_bias_m(from, to) + excess + flight_.at(from, to, p_from, p_to);
+  s.error_m = noise + it->second.bias_m + excess + flight_.at(from, to, p_from, p_to);
   // The error can only shorten the path down to zero: nothing arrives before it leaves.
   const double path = std::max(0.0, d + s.error_m);
   s.propagation_s = path / uwb::kSpeedOfLightAirMps;

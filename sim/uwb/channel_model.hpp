@@ -6,8 +6,7 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
-#include <utility>
+#include <unordered_map>
 
 #include <Eigen/Core>
 
@@ -71,7 +70,11 @@ class ChannelModel {
  private:
   ChannelParams params_;
   uint64_t seed_;
-  std::map<std::pair<uint32_t, uint32_t>, Rng> link_rng_;  // per directed link
+  struct Link {
+    Rng rng;        // this directed link's loss and noise draws
+    double bias_m;  // link_bias_m of the pair, computed once (a hash and an inverse CDF per frame otherwise)
+  };
+  std::unordered_map<uint64_t, Link> links_;  // key (from << 32) | to
   FlightError flight_;
 };
 
