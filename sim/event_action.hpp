@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // What an event runs: a move-only void() callable that keeps callables up to kInline bytes inside
 // itself. std::function stores only trivially copyable captures of ≤ 16 bytes in place, so every
-// arrival event (a receiver pointer and a shared_ptr) cost a heap allocation and a free; the
-// simulator schedules hundreds of thousands of events per simulated minute. Larger callables still
-// go to the heap.
+// arrival event (a receiver pointer and a shared_ptr) and every frame handed to software (the event
+// and a copy of the frame) cost a heap allocation and a free; the simulator schedules hundreds of
+// thousands of events per simulated minute. Larger callables still go to the heap.
 #pragma once
 
 #include <cstddef>
@@ -15,7 +15,7 @@ namespace landloc::sim {
 
 class EventAction {
  public:
-  static constexpr std::size_t kInline = 48;
+  static constexpr std::size_t kInline = 192;  // SimRadio::deliver's event and frame copy fit
 
   EventAction() = default;
   EventAction(std::nullptr_t) {}  // NOLINT: like std::function, an empty action from nullptr

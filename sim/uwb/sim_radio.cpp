@@ -271,10 +271,12 @@ void SimRadio::deliver(uwb::RadioEvent event, SimTime at, const uint8_t* data, u
   std::array<uint8_t, uwb::kMaxFrameLength> buffer{};
   if (data != nullptr) std::copy(data, data + length, buffer.begin());
   event.frame_length = length;
-  queue_.schedule_at(t, [this, event, buffer]() mutable {
+  auto hand_over = [this, event, buffer]() mutable {
     if (event.frame_length > 0) event.data = buffer.data();
     if (sink_) sink_(event);
-  });
+  };
+  static_assert(sizeof(hand_over) <= EventAction::kInline, "kept inside the event, not on the heap");
+  queue_.schedule_at(t, std::move(hand_over));
 }
 
 }  // namespace landloc::sim

@@ -16,7 +16,7 @@ Eigen::Vector3d clamp_each(const Eigen::Vector3d& v, const Eigen::Vector3d& limi
 }  // namespace
 
 FlightController::FlightController(const QuadrotorParams& airframe, const FlightControllerGains& gains)
-    : airframe_(airframe), gains_(gains) {
+    : airframe_(airframe), gains_(gains), tan_tilt_limit_(std::tan(gains.tilt_limit_rad)) {
   // Rows: collective thrust, roll, pitch and yaw torque as functions of the four rotor forces
   // (the geometry of Quadrotor::torque_nm; yaw through km/kf).
   const double d = airframe_.arm_m / std::numbers::sqrt2;
@@ -59,7 +59,7 @@ Eigen::Vector3d FlightController::thrust_vector(const Eigen::Vector3d& accel_cmd
   const double f_max = gains_.max_thrust_of_max * 4.0 * max_rotor_force_n_;
   Eigen::Vector3d f = m * (accel_cmd + Eigen::Vector3d(0, 0, airframe_.gravity_mps2));
   f.z() = std::clamp(f.z(), f_min, f_max);
-  const double max_horizontal = std::min(f.z() * std::tan(gains_.tilt_limit_rad),
+  const double max_horizontal = std::min(f.z() * tan_tilt_limit_,
                                          std::sqrt(std::max(0.0, f_max * f_max - f.z() * f.z())));
   const double horizontal = f.head<2>().norm();
   if (horizontal > max_horizontal) f.head<2>() *= max_horizontal / horizontal;

@@ -78,6 +78,7 @@ class FlightController {
   FlightControllerGains gains_;
   Eigen::Matrix4d wrench_to_forces_;  // inverse of the X-configuration allocation
   double max_rotor_force_n_ = 0.0;
+  double tan_tilt_limit_ = 0.0;  // tan(gains_.tilt_limit_rad), constant: computed once, not per step
   Eigen::Vector3d velocity_integral_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d rate_integral_ = Eigen::Vector3d::Zero();
   double thrust_n_ = 0.0;

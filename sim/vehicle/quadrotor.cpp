@@ -75,11 +75,15 @@ Eigen::Vector3d Quadrotor::torque_nm() const {
 void Quadrotor::step_motors(const MotorRpm& rpm_command, double dt_s) {
   // First-order lag with different spin-up / spin-down constants (REFERENCE.md §4), integrated
   // exactly over the step so the result does not depend on dt.
+  if (dt_s != lag_dt_s_) {
+    lag_dt_s_ = dt_s;
+    lag_up_ = 1.0 - std::exp(-dt_s / params_.motor_tau_up_s);
+    lag_down_ = 1.0 - std::exp(-dt_s / params_.motor_tau_down_s);
+  }
   for (size_t i = 0; i < 4; ++i) {
     const double cmd = std::clamp(rpm_command[i], 0.0, max_rpm_);
     double& w = state_.motor_rpm[i];
-    const double tau = cmd > w ? params_.motor_tau_up_s : params_.motor_tau_down_s;
-    w += (cmd - w) * (1.0 - std::exp(-dt_s / tau));
+    w += (cmd - w) * (cmd > w ? lag_up_ : lag_down_);
   }
 }
 

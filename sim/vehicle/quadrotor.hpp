@@ -123,6 +123,8 @@ class Quadrotor {
   GroundContact contact_ = GroundContact::Resting;
   double time_s_ = 0.0;
   double max_rpm_ = 0.0;
+  // 1 − exp(−dt/τ) of the motor lag for the last step size (the same dt every step): exp once.
+  double lag_dt_s_ = -1.0, lag_up_ = 0.0, lag_down_ = 0.0;
   Eigen::Vector3d specific_force_body_ = Eigen::Vector3d::Zero();
 
   bool slide_armed_ = false;
