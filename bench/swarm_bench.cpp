@@ -4,7 +4,8 @@
 // paper's swarm (automatic landing, 4 ADs + 8 MDs) and for 16 … 128 MDs; and what the paper's
 // TDMA schedule (3 ms slots, round = 4 × 3 ms × MDs) leaves each MD as the swarm grows: round
 // period, ranges per second reaching its EKF, l-RMSE. Fixed seeds, so every figure but the
-// timing is the same on every run. Writes the "swarm" key of bench/results.json.
+// timing is the same on every run. The l-RMSE is also given with ideal landing, where no landing
+// error hides what the update rate does. Writes the "swarm" key of bench/results.json.
 //   landloc_bench_swarm [--out bench/results.json] [--repeat 3] [--max-mds 128]
 #include <time.h>
 
@@ -48,9 +49,9 @@ struct SwarmRun {
   double range_error_rms_m = NAN;  // fused range vs true MD–AD distance: the radio is the same at every size
 };
 
-SwarmRun run(int mds) {
+SwarmRun run(int mds, sim::System system = sim::System::AutomaticLanding) {
   sim::MissionConfig c;
-  c.system = sim::System::AutomaticLanding;
+  c.system = system;
   c.mission_drones = mds;
   c.seed = kSeed;
   SwarmRun s;
@@ -148,17 +149,21 @@ int main(int argc, char** argv) {
     runs.push_back(n == 8 ? paper : run(n));
   }
 
+  std::vector<double> ideal_l_rmse;
+  for (const auto& r : runs) ideal_l_rmse.push_back(r.mission_drones <= 64 ? run(r.mission_drones, sim::System::IdealLanding).l_rmse_m : NAN);
+
   std::printf("automatic landing, 4 ADs, seed %llu, 30 s circle, one thread\n", static_cast<unsigned long long>(kSeed));
-  std::printf("%5s %9s %9s %9s %8s %8s %11s %10s %10s %10s\n", "MDs", "sim (s)", "wall (s)", "x real", "x (cpu)",
-              "round ms", "ranges/s/MD", "l-RMSE cm", "worst cm", "range cm");
+  std::printf("%5s %9s %9s %9s %8s %8s %11s %10s %10s %10s %10s\n", "MDs", "sim (s)", "wall (s)", "x real", "x (cpu)",
+              "round ms", "ranges/s/MD", "l-RMSE cm", "worst cm", "range cm", "ideal cm");
   nlohmann::json realtime, realtime_cpu, scaling = nlohmann::json::array();
   realtime["paper_swarm"] = paper.sim_s / paper.wall_s;
   realtime_cpu["paper_swarm"] = paper.sim_s / paper.cpu_s;
-  for (const auto& r : runs) {
+  for (size_t k = 0; k < runs.size(); ++k) {
+    const SwarmRun& r = runs[k];
     const double x = r.sim_s / r.wall_s, xc = r.sim_s / r.cpu_s;
-    std::printf("%5d %9.1f %9.2f %9.1f %8.1f %8.1f %11.1f %10.1f %10.1f %10.1f%s%s\n", r.mission_drones, r.sim_s,
+    std::printf("%5d %9.1f %9.2f %9.1f %8.1f %8.1f %11.1f %10.1f %10.1f %10.1f %10.1f%s%s\n", r.mission_drones, r.sim_s,
                 r.wall_s, x, xc, r.round_period_s * 1e3, r.update_rate_hz, r.l_rmse_m * 1e2, r.worst_md_l_rmse_m * 1e2,
-                r.range_error_rms_m * 1e2, r.error.empty() ? "" : "  ", r.error.c_str());
+                r.range_error_rms_m * 1e2, ideal_l_rmse[k] * 1e2, r.error.empty() ? "" : "  ", r.error.c_str());
     if (r.mission_drones >= 16) {
       realtime["md_" + std::to_string(r.mission_drones)] = x;
       realtime_cpu["md_" + std::to_string(r.mission_drones)] = xc;
@@ -172,6 +177,7 @@ int main(int argc, char** argv) {
                             {"rounds_per_s", r.round_period_s > 0 ? 1.0 / r.round_period_s : 0.0},
                             {"l_rmse_m", number_or_null(r.l_rmse_m)},
                             {"worst_md_l_rmse_m", number_or_null(r.worst_md_l_rmse_m)},
+                            {"l_rmse_ideal_landing_m", number_or_null(ideal_l_rmse[k])},
                             {"range_error_rms_m", number_or_null(r.range_error_rms_m)},
                             {"realtime_factor", x},
                             {"sim_seconds", r.sim_s},
@@ -186,6 +192,8 @@ int main(int argc, char** argv) {
                 {"md_scaling", scaling},
                 {"info",
                  {{"system", "automatic-landing, 4 ADs, seed 1, whole mission (30 s circle), one thread"},
+                  {"l_rmse_ideal_landing_m", "the same mission with ideal landing (no landing error)"},
+                  {"range_error_rms_m", "fused ranges vs the true MD-AD distance (noise and static link bias)"},
                   {"realtime_factor", "simulated seconds per wall second; paper_swarm is the fastest of --repeat runs"},
                   {"realtime_factor_cpu", "simulated seconds per second of this thread's CPU time"}}}};
   if (!bench::merge_results(out, j)) return 1;
