@@ -180,6 +180,7 @@ int main(int argc, char** argv) {
                             {"l_rmse_ideal_landing_m", number_or_null(ideal_l_rmse[k])},
                             {"range_error_rms_m", number_or_null(r.range_error_rms_m)},
                             {"realtime_factor", x},
+                            {"realtime_factor_cpu", xc},
                             {"sim_seconds", r.sim_s},
                             {"wall_seconds", r.wall_s}};
       if (!r.error.empty()) row["error"] = r.error;

@@ -1,6 +1,6 @@
 #!/bin/bash
 # SPDX-License-Identifier: MIT
-# tools/plot_results.py and tools/plot_trajectory.py on small synthetic inputs: the PNGs must exist,
+# tools/plot_results.py, plot_trajectory.py and plot_scaling.py on small synthetic inputs: the PNGs must exist,
 # be PNGs and be non-empty; bad inputs must fail with status 2. Exit 77 (skip) without matplotlib.
 # usage: plot_scripts_test.sh SOURCE_DIR WORK_DIR
 set -u
@@ -93,6 +93,21 @@ expect_input_error "wrong CSV header" "$py" "$src/tools/plot_trajectory.py" "$wo
 expect_input_error "non-number cell" "$py" "$src/tools/plot_trajectory.py" "$work/bad_cell.csv" "$work/bad/t.png"
 head -n 1 "$work/trajectory.csv" >"$work/no_rows.csv"
 expect_input_error "no samples" "$py" "$src/tools/plot_trajectory.py" "$work/no_rows.csv" "$work/bad/t.png"
+# tools/plot_scaling.py on a synthetic "swarm" bench section (one l-RMSE null, as when a run fails).
+"$py" - "$work/bench.json" <<'PY' || fail "could not write bench.json"
+import json, sys
+rows = [{"mission_drones": n, "round_period_s": 0.012 * n, "update_rate_hz": 330.0 / n,
+         "l_rmse_m": None if n == 64 else 0.15 + 0.001 * n, "realtime_factor": 400.0 / n} for n in (4, 8, 16, 32, 64)]
+speed = {"paper_swarm": 50.0, "md_16": 25.0, "md_32": 12.0, "md_64": 6.0, "md_128": 3.0}
+with open(sys.argv[1], "w") as f:
+    json.dump({"uwb": {}, "swarm": {"realtime_factor": speed, "realtime_factor_cpu": speed, "md_scaling": rows}}, f)
+PY
+"$py" "$src/tools/plot_scaling.py" "$work/bench.json" "$work/figures/scaling.png" || fail "plot_scaling.py exit $?"
+expect_png "$work/figures/scaling.png"
+echo '{"uwb": {}}' >"$work/no_swarm.json"
+expect_input_error "no swarm section" "$py" "$src/tools/plot_scaling.py" "$work/no_swarm.json" "$work/bad/s.png"
+echo '{"swarm": {"realtime_factor": {"paper_swarm": -1}, "md_scaling": [{}]}}' >"$work/bad_swarm.json"
+expect_input_error "negative factor" "$py" "$src/tools/plot_scaling.py" "$work/bad_swarm.json" "$work/bad/s.png"
 if [ -e "$work/bad" ]; then fail "a failed run wrote output"; fi
 
 if [ $failures -ne 0 ]; then echo "$failures check(s) failed"; exit 1; fi
