@@ -15,4 +15,6 @@ build/default/bench/landloc_bench_uwb --out bench/results.json
 build/default/bench/landloc_bench_ekf --out bench/results.json
 build/default/bench/landloc_bench_vehicle --out bench/results.json
 build/default/bench/landloc_bench_replay --data ../shared/data --out bench/results.json
+build/default/bench/landloc_bench_swarm --out bench/results.json
+/usr/bin/python3 tools/plot_scaling.py bench/results.json docs/figures/scaling.png
 bash ports/cortex-m4/mcu_bench.sh build/default bench/results.json
