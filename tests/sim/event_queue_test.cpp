@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <memory>
 #include <vector>
 
 namespace landloc::sim {
@@ -54,6 +56,46 @@ TEST(EventQueue, EventsMayScheduleEventsAndThePastClampsToNow) {
   EXPECT_EQ(at[0], kPicosecondsPerSecond);
   EXPECT_EQ(at[1], kPicosecondsPerSecond);
   EXPECT_EQ(at[2], kPicosecondsPerSecond + 5);
+}
+
+// Actions keep small captures inline and large ones on the heap; either way a capture is
+// destroyed exactly once: after its event ran, when cancelled, or with the queue.
+TEST(EventQueue, ActionsOwnTheirCapturesInlineOrOnTheHeap) {
+  auto token = std::make_shared<int>(7);
+  std::array<char, 300> big{};
+  big[299] = 3;
+  int sum = 0;
+  {
+    EventQueue q;
+    q.schedule_at(1, [token, &sum] { sum += *token; });                  // inline
+    q.schedule_at(2, [token, big, &sum] { sum += big[299] + *token; });  // larger than kInline: heap
+    const EventId cancelled = q.schedule_at(3, [token, big, &sum] { sum += 1000; });
+    q.schedule_at(4, [p = std::make_unique<int>(5), &sum] { sum += *p; });  // move-only
+    q.schedule_at(9, [token] {});                                        // never runs: the queue dies first
+    EXPECT_EQ(token.use_count(), 5);
+    q.cancel(cancelled);
+    EXPECT_EQ(token.use_count(), 4);
+    q.run_until(5);
+    EXPECT_EQ(sum, 7 + 10 + 5);
+    EXPECT_EQ(token.use_count(), 2);
+    EXPECT_EQ(q.size(), 1u);
+  }
+  EXPECT_EQ(token.use_count(), 1);
+}
+
+TEST(EventQueue, SlotsAreReusedWithoutConfusingOldIds) {
+  EventQueue q;
+  int ran = 0;
+  const EventId a = q.schedule_at(10, [&] { ran += 1; });
+  q.cancel(a);
+  const EventId b = q.schedule_at(10, [&] { ran += 10; });  // may take a's slot
+  EXPECT_NE(a, b);
+  EXPECT_FALSE(q.pending(a));
+  EXPECT_TRUE(q.pending(b));
+  q.cancel(a);  // a stale id must not cancel b
+  q.run_until(20);
+  EXPECT_EQ(ran, 10);
+  EXPECT_FALSE(q.pending(b));
 }
 
 }  // namespace
