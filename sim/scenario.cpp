@@ -186,13 +186,15 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
   }
   if (in.section(root, "channel", &s)) {
     in.only_keys(s, "channel", {"rx_noise_sigma_m", "link_bias_mean_m", "link_bias_sigma_m", "nlos_probability",
-                                "nlos_excess_mean_m", "packet_loss"});
+                                "nlos_excess_mean_m", "packet_loss", "flight_error_sigma_m", "flight_error_length_m"});
     in.number(s, "channel", "rx_noise_sigma_m", 0.0, 5.0, &c.channel.rx_noise_sigma_m);
     in.number(s, "channel", "link_bias_mean_m", -2.0, 2.0, &c.channel.link_bias_mean_m);
     in.number(s, "channel", "link_bias_sigma_m", 0.0, 2.0, &c.channel.link_bias_sigma_m);
     in.number(s, "channel", "nlos_probability", 0.0, 1.0, &c.channel.nlos_probability);
     in.number(s, "channel", "nlos_excess_mean_m", 0.0, 10.0, &c.channel.nlos_excess_mean_m);
     in.number(s, "channel", "packet_loss", 0.0, 0.99, &c.channel.packet_loss);
+    in.number(s, "channel", "flight_error_sigma_m", 0.0, 2.0, &c.channel.flight.sigma_m);
+    in.number(s, "channel", "flight_error_length_m", 0.01, 100.0, &c.channel.flight.length_m);
   }
   if (in.section(root, "faults", &s)) {
     FaultConfig& f = c.faults;

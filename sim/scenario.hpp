@@ -10,7 +10,8 @@
 //   tdma:     {slot_us: 3000}
 //   asl:      {measurements_per_pair: 100}
 //   channel:  {rx_noise_sigma_m: 0.098, link_bias_mean_m: 0, link_bias_sigma_m: 0.05,
-//              nlos_probability: 0.002, nlos_excess_mean_m: 0.1, packet_loss: 0.01}
+//              nlos_probability: 0.002, nlos_excess_mean_m: 0.1, packet_loss: 0.01,
+//              flight_error_sigma_m: 0.10, flight_error_length_m: 0.45}
 //   faults:   {crystal_ppm_max: 10, foreign_frames_hz: 0, foreign_kind: mixed,   # all optional
 //              late_md_join_s: 8, ad_failure: {index: 2, after_s: 5}, asl_leader_failure: false}
 #pragma once

@@ -81,6 +81,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system: lps\nchannel:\n  noise: 0.1\n", "channel.noise", 3},             // unknown channel key
         BadCase{"system: lps\nchannel: [1, 2]\n", "channel", 2},                          // list instead of map
         BadCase{"system: lps\nfaults:\n  foreign_kind: noisy\n", "faults.foreign_kind", 3},   // unknown kind
+        BadCase{"system: lps\nchannel:\n  flight_error_length_m: 0\n", "channel.flight_error_length_m", 3},
         BadCase{"system: lps\nfaults:\n  crystal_ppm_max: 500\n", "faults.crystal_ppm_max", 3},  // beyond any crystal
         BadCase{"system: lps\nfaults:\n  ad_failure: {after_s: 3}\n", "faults.ad_failure.index", 3},  // which AD?
         BadCase{"system: lps\nfaults:\n  ad_failure: 2\n", "faults.ad_failure", 3},          // not a map
