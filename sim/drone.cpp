@@ -50,6 +50,12 @@ void Drone::start() {
   next_ = queue_.schedule_in(period_, [this] { tick(); });
 }
 
+void Drone::park() {
+  queue_.cancel(next_);
+  next_ = kNoEvent;
+  parked_ = true;
+}
+
 uint32_t Drone::now_us() const { return static_cast<uint32_t>(static_cast<uint64_t>(queue_.now() / 1'000'000)); }
 
 ControlState Drone::control_state() const {

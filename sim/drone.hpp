@@ -40,8 +40,9 @@ struct DroneConfig {
   bool known_start = true;
   double unknown_start_xy_std_m = 3.0;
   // The mission-drone role: which ids are anchors, and the σ the EKF assumes for a range — the
-  // channel's DS-TWR noise (0.060 m) and static link bias (σ 0.05 m) give 0.078 m; rounded up.
-  swarm::MissionDroneConfig mission{0, 6, 0.10f, 50.0f};
+  // channel's DS-TWR noise (0.060 m), static link bias (σ 0.05 m) and in-flight error (σ 0.10 m,
+  // sim/uwb/flight_error.hpp) give 0.127 m; rounded up.
+  swarm::MissionDroneConfig mission{0, 6, 0.13f, 50.0f};
   bool record_sensors = false;
   double physics_rate_hz = 1000.0;
   double log_rate_hz = 100.0;
@@ -88,6 +89,11 @@ class Drone final : public swarm::AnchorRangeSink {
 
   // Starts the physics/sensor/control loop at the queue's current time.
   void start();
+  // Stops that loop for good; the UWB device goes on. For a drone that has landed and whose body,
+  // sensors and estimate nothing reads any more (an AD serving with its announced position): the
+  // same results, at a third less work for the paper's swarm. Its log ends here.
+  void park();
+  bool parked() const { return parked_; }
 
   Commander& commander() { return commander_; }
   const Quadrotor& body() const { return body_; }
@@ -129,6 +135,7 @@ class Drone final : public swarm::AnchorRangeSink {
   uint64_t ticks_ = 0;
   uint64_t flow_every_ = 10, tof_every_ = 25, log_every_ = 10;
   EventId next_ = kNoEvent;
+  bool parked_ = false;
   std::vector<DroneSample> log_;
   std::vector<RangeSample> range_log_;
   SensorRecord sensors_;

@@ -211,6 +211,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
       const Drone& d = *ad_drones[i];
       out.ads[i].landed = d.body().state().position_m;
       out.ads[i].announced = cfg.system == System::IdealLanding ? out.ads[i].target : d.estimated_position();
+      ad_drones[i]->park();  // landed, its position announced: only its radio matters from here
     }
     swarm::AnchorDroneConfig a;
     a.index = static_cast<uint8_t>(i - first_live);

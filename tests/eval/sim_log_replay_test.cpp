@@ -43,7 +43,7 @@ TEST(EvalSimLog, ASimulatedFlightReplaysLikeTheOnlineRun) {
   for (const auto& r : md.range_log) cfg.anchors[r.anchor_id] = r.anchor_m.cast<double>();
   cfg.tag_offset_m.setZero();
   cfg.estimator = est::EstimatorConfig{};
-  cfg.range_std_m = 0.10f;
+  cfg.range_std_m = 0.13f;  // sim/drone.hpp
   cfg.initial_xy_std_m = 2.0;
   const eval::ReplayResult r = eval::replay_log(log, cfg);
   ASSERT_TRUE(r.error.empty()) << r.error;
