@@ -51,14 +51,18 @@ double Rng::normal() {
     has_spare_ = false;
     return spare_;
   }
-  double u1 = uniform();
-  while (u1 <= 0.0) u1 = uniform();
-  const double u2 = uniform();
-  const double r = std::sqrt(-2.0 * std::log(u1));
-  const double a = 2.0 * std::numbers::pi * u2;
-  spare_ = r * std::sin(a);
+  // Marsaglia's polar method: two normals from a point drawn in the unit disc, with one log and
+  // no sin/cos (Box–Muller's sincos was the simulator's single largest cost, 9 % of a mission).
+  double u = 0, v = 0, s = 0;
+  do {
+    u = 2.0 * uniform() - 1.0;
+    v = 2.0 * uniform() - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  const double m = std::sqrt(-2.0 * std::log(s) / s);
+  spare_ = v * m;
   has_spare_ = true;
-  return r * std::cos(a);
+  return u * m;
 }
 
 double Rng::exponential(double mean) {

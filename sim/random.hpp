@@ -25,7 +25,7 @@ class Rng {
   uint64_t next_u64();                    // xoshiro256**
   double uniform();                       // [0, 1)
   double uniform(double lo, double hi);   // [lo, hi)
-  double normal();                        // standard normal (Box–Muller)
+  double normal();                        // standard normal (Marsaglia polar method)
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
   double exponential(double mean);        // mean > 0
   bool bernoulli(double p) { return uniform() < p; }

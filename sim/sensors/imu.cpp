@@ -25,9 +25,12 @@ Imu::Imu(const ImuParams& params, Rng rng) : params_(params), rng_(rng) {
 }
 
 est::ImuSample Imu::sample(const Eigen::Vector3d& body_rates_rad_s, const Eigen::Vector3d& specific_force_body_mps2) {
-  const double sqrt_dt = std::sqrt(period_s());
-  gyro_bias_ += normal3(rng_, params_.gyro_bias_walk_rad_s_per_sqrt_s * sqrt_dt);
-  accel_bias_ += normal3(rng_, params_.accel_bias_walk_mps2_per_sqrt_s * sqrt_dt);
+  if (until_bias_step_-- == 0) {
+    until_bias_step_ = kBiasStepSamples - 1;
+    const double sqrt_dt = std::sqrt(kBiasStepSamples * period_s());
+    gyro_bias_ += normal3(rng_, params_.gyro_bias_walk_rad_s_per_sqrt_s * sqrt_dt);
+    accel_bias_ += normal3(rng_, params_.accel_bias_walk_mps2_per_sqrt_s * sqrt_dt);
+  }
   const Eigen::Vector3d gyro = body_rates_rad_s + gyro_bias_ + normal3(rng_, params_.gyro_noise_rad_s);
   const Eigen::Vector3d accel = specific_force_body_mps2 + accel_bias_ + normal3(rng_, params_.accel_noise_mps2);
   est::ImuSample out;

@@ -44,7 +44,9 @@ class Imu {
  public:
   Imu(const ImuParams& params, Rng rng);
 
-  // One sample (one period 1/rate_hz): the biases walk by one period first.
+  // One sample (one period 1/rate_hz). The biases walk every kBiasStepSamples samples by that
+  // many periods' worth: the same random walk at 100 Hz, a tenth of its draws (a slow walk; the
+  // noise draws were the simulator's largest cost).
   est::ImuSample sample(const Eigen::Vector3d& body_rates_rad_s, const Eigen::Vector3d& specific_force_body_mps2);
   est::ImuSample sample(const Quadrotor& q) {
     return sample(q.state().body_rates_rad_s, q.specific_force_body_mps2());
@@ -60,6 +62,8 @@ class Imu {
   Rng rng_;
   Eigen::Vector3d gyro_bias_;
   Eigen::Vector3d accel_bias_;
+  static constexpr int kBiasStepSamples = 10;
+  int until_bias_step_ = 0;
 };
 
 }  // namespace landloc::sim
