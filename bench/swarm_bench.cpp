@@ -194,9 +194,12 @@ int main(int argc, char** argv) {
                 {"info",
                  {{"system", "automatic-landing, 4 ADs, seed 1, whole mission (30 s circle), one thread"},
                   {"l_rmse_ideal_landing_m", "the same mission with ideal landing (no landing error)"},
-                  {"range_error_rms_m", "fused ranges vs the true MD-AD distance (noise and static link bias)"},
+                  {"range_error_rms_m", "fused ranges vs the true MD-AD distance (noise, static link bias, in-flight error)"},
                   {"realtime_factor", "simulated seconds per wall second; paper_swarm is the fastest of --repeat runs"},
                   {"realtime_factor_cpu", "simulated seconds per second of this thread's CPU time"}}}};
+  // The top-level keys too: {"paper_swarm", "md_16", …, "md_128"} (wall) and its CPU twin.
+  j["realtime_factor"] = realtime;
+  j["realtime_factor_cpu"] = realtime_cpu;
   if (!bench::merge_results(out, j)) return 1;
   std::printf("wrote %s\n", out.c_str());
   return 0;
