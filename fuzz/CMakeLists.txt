@@ -28,7 +28,7 @@ add_test(NAME fuzz_replay_frame_decoder
          COMMAND frame_decoder_fuzz -runs=0 -artifact_prefix=${fuzz_artifacts} ${LANDLOC_FUZZ_CORPUS}/frame_decoder)
 add_test(NAME fuzz_replay_scenario_parser
          COMMAND scenario_parser_fuzz -runs=0 -artifact_prefix=${fuzz_artifacts} ${LANDLOC_FUZZ_CORPUS}/scenario_parser
-                 ${PROJECT_SOURCE_DIR}/scenarios)
+                 ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/scenarios/faults)
 set(usd_corpora ${LANDLOC_FUZZ_CORPUS}/usd_log_reader)
 set(log00 ${LANDLOC_SHARED_DATA}/util/twr-static-0607-log00/log00)
 if(EXISTS ${log00})

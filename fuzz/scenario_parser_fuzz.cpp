@@ -13,6 +13,7 @@
 #include <string>
 
 #include "sim/scenario.hpp"
+#include "core/swarm/tdma_schedule.hpp"
 
 namespace {
 
@@ -41,7 +42,7 @@ void check_error(const std::string& error, const std::string& file, const std::s
 }
 
 void check_config(const sim::MissionConfig& c) {
-  check(c.mission_drones >= 1 && c.mission_drones <= 16);
+  check(c.mission_drones >= 1 && c.mission_drones <= swarm::kMaxMissionDrones);
   check(within(c.circle_radius_m, 0.3, 10.0) && within(c.circle_height_m, 0.2, 3.0));
   check(within(c.circle_mean_speed_mps, 0.05, 2.0) && within(c.circle_duration_s, 5.0, 600.0));
   check(within(c.placement_sigma_m, 0.0, 1.0) && within(c.ad_cruise_height_m, 0.2, 2.0));
@@ -51,6 +52,14 @@ void check_config(const sim::MissionConfig& c) {
   check(within(c.channel.rx_noise_sigma_m, 0.0, 5.0) && within(c.channel.link_bias_mean_m, -2.0, 2.0));
   check(within(c.channel.link_bias_sigma_m, 0.0, 2.0) && within(c.channel.nlos_probability, 0.0, 1.0));
   check(within(c.channel.nlos_excess_mean_m, 0.0, 10.0) && within(c.channel.packet_loss, 0.0, 0.99));
+  check(within(c.channel.flight.sigma_m, 0.0, 2.0) && within(c.channel.flight.length_m, 0.01, 100.0));
+  const sim::FaultConfig& f = c.faults;
+  check(within(f.crystal_ppm_max, 0.0, 200.0) && within(f.foreign_frames_hz, 0.0, 20000.0));
+  check(f.late_md_join_s == -1.0 || within(f.late_md_join_s, 0.0, 600.0));
+  check(f.late_md_join_s < 0.0 || c.mission_drones >= 2);
+  check(f.ad_failure_index >= -1 && f.ad_failure_index < (c.system == sim::System::Lps ? 6 : 4));
+  check(within(f.ad_failure_after_s, 0.0, 600.0));
+  check(!f.asl_leader_failure || c.system == sim::System::SelfLocalizing);
 }
 
 }  // namespace

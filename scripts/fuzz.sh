@@ -33,7 +33,7 @@ for t in $targets; do
     frame_decoder) args=(-max_len=128) ;;  # 127-byte frames, one more to reach TooLong
     scenario_parser)
       args=(-max_len=4096 -dict=fuzz/scenario_parser.dict)
-      cp scenarios/*.yaml "$corpus"/ ;;
+      cp scenarios/*.yaml scenarios/faults/*.yaml "$corpus"/ ;;
     usd_log_reader)
       args=(-max_len=8192)  # a header (614 bytes in the real logs) and a few hundred records
       # Seeds cut from the real logs, made here: the data may not be copied into the repository.
