@@ -34,7 +34,9 @@ file(GLOB LANDLOC_AREA_TESTS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/eval/*_test.cpp)
 target_sources(landloc_tests PRIVATE ${LANDLOC_AREA_TESTS})
 target_link_libraries(landloc_tests PRIVATE landloc_sim landloc_io landloc_io_sim landloc_eval GTest::gtest GTest::gtest_main)
-target_compile_definitions(landloc_tests PRIVATE LANDLOC_SHARED_DATA="${LANDLOC_SHARED_DATA}")
+target_compile_definitions(landloc_tests PRIVATE LANDLOC_SHARED_DATA="${LANDLOC_SHARED_DATA}"
+                                                 LANDLOC_CLI="$<TARGET_FILE:landloc>")
+add_dependencies(landloc_tests landloc)  # the malformed-scenario table also runs through the CLI
 gtest_discover_tests(landloc_tests DISCOVERY_TIMEOUT 60)
 
 # core/ must keep building for the drone's MCU (firmware rules checked on the emitted symbols).

@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace landloc::sim {
 namespace {
@@ -52,6 +57,29 @@ TEST_P(MalformedScenario, IsRejectedNamingTheKeyAndTheLine) {
   ASSERT_FALSE(r.ok) << c.yaml;
   EXPECT_NE(r.error.find(c.key), std::string::npos) << r.error;
   EXPECT_NE(r.error.find("s.yaml:" + std::to_string(c.line) + ":"), std::string::npos) << r.error;
+}
+
+// The same table through the CLI: `landloc run` exits with 2, names the key on stderr, and leaves
+// nothing on disk (not even the output directory).
+TEST_P(MalformedScenario, TheCliExitsWithTwoAndWritesNothing) {
+  const BadCase& c = GetParam();
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("landloc_bad_" + std::to_string(::getpid()) + "_" +
+                                                    std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                                                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path yaml = dir / "s.yaml", out = dir / "out", err = dir / "stderr.txt";
+  std::ofstream(yaml) << c.yaml;
+  const std::string cmd = std::string(LANDLOC_CLI) + " run '" + yaml.string() + "' --out '" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << cmd;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << c.yaml;
+  EXPECT_FALSE(fs::exists(out)) << "partial output for: " << c.yaml;
+  std::ifstream e(err);
+  const std::string message((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+  EXPECT_NE(message.find(c.key), std::string::npos) << message;
+  fs::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(
