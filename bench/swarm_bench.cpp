@@ -20,6 +20,7 @@
 
 #include "bench/results_file.hpp"
 #include "core/swarm/tdma_schedule.hpp"
+#include "eval/drone_trajectory.hpp"
 #include "eval/localization_metrics.hpp"
 #include "eval/onboard_metrics.hpp"
 #include "sim/mission.hpp"
@@ -72,14 +73,7 @@ SwarmRun run(int mds, sim::System system = sim::System::AutomaticLanding) {
   double sq = 0, samples = 0, worst = 0, range_sq = 0;
   size_t in_window = 0, ranges = 0;
   for (const auto& md : r.mds) {
-    eval::Trajectory t;
-    for (const auto& x : md.log) {
-      t.t_s.push_back(x.t_s);
-      t.truth_m.push_back(x.truth);
-      t.estimate_m.push_back(x.estimate);
-      t.setpoint_m.push_back(x.setpoint);
-    }
-    const auto l = eval::localization_rmse(t, w);
+    const auto l = eval::localization_rmse(eval::trajectory_of(md.log), w);
     if (!l) {
       s.error = "l-RMSE: " + l.error();
     } else {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "eval/control_metrics.hpp"
+#include "eval/drone_trajectory.hpp"
 #include "eval/formation_metrics.hpp"
 #include "eval/landing_metrics.hpp"
 #include "eval/localization_metrics.hpp"
@@ -16,17 +17,6 @@
 
 namespace landloc::app {
 namespace {
-
-eval::Trajectory to_trajectory(const sim::MdOutcome& md) {
-  eval::Trajectory t;
-  for (const auto& s : md.log) {
-    t.t_s.push_back(s.t_s);
-    t.truth_m.push_back(s.truth);
-    t.estimate_m.push_back(s.estimate);
-    t.setpoint_m.push_back(s.setpoint);
-  }
-  return t;
-}
 
 nlohmann::json stat(const std::vector<double>& v) {
   const auto r = eval::mean_std(v);
@@ -46,7 +36,7 @@ std::optional<RunMetrics> measure(const sim::MissionResult& r, std::string* erro
   std::vector<eval::Trajectory> trajectories;  // the MDs that share the common window
   double sq = 0, samples = 0, c = 0, shift = 0;
   for (const auto& md : r.mds) {
-    const eval::Trajectory t = to_trajectory(md);
+    const eval::Trajectory t = eval::trajectory_of(md.log);
     if (!md.joined_late) trajectories.push_back(t);
     const eval::TimeWindow own{md.eval_from_s, md.eval_to_s};
     const auto l = eval::localization_rmse(t, own);
