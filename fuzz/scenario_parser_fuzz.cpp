@@ -46,6 +46,7 @@ void check_config(const sim::MissionConfig& c) {
   check(within(c.circle_radius_m, 0.3, 10.0) && within(c.circle_height_m, 0.2, 3.0));
   check(within(c.circle_mean_speed_mps, 0.05, 2.0) && within(c.circle_duration_s, 5.0, 600.0));
   check(within(c.placement_sigma_m, 0.0, 1.0) && within(c.ad_cruise_height_m, 0.2, 2.0));
+  check(within(c.placement_yaw_sigma_rad, 0.0, 45.0 * 3.14159265358979323846 / 180.0 + 1e-12));
   check(within(c.ad_speed_mps, 0.1, 2.0));
   check(c.slot_us >= 2200 && c.slot_us <= 100000);
   check(c.asl_measurements_per_pair >= 1 && c.asl_measurements_per_pair <= 1000);

@@ -16,7 +16,8 @@ uint64_t every(double rate_hz, double physics_hz) {
 Drone::Drone(EventQueue& queue, Medium* medium, const DroneConfig& config, uint64_t run_seed)
     : queue_(queue),
       config_(config),
-      body_(config.airframe, Rng::stream(run_seed, {kBodyKey, config.key}), config.start_position, config.start_yaw_rad),
+      body_(config.airframe, Rng::stream(run_seed, {kBodyKey, config.key}), config.start_position,
+            config.start_yaw_rad + config.start_yaw_error_rad),
       controller_(config.airframe, config.gains),
       commander_(config.believed_start.value_or(config.start_position), config.start_yaw_rad),
       imu_(config.imu, Rng::stream(run_seed, {kImuKey, config.key})),
@@ -33,7 +34,7 @@ Drone::Drone(EventQueue& queue, Medium* medium, const DroneConfig& config, uint6
   }
   if (config.uwb && medium != nullptr) {
     UwbDeviceConfig u = *config.uwb;
-    u.position = config.start_position;
+    u.position = antenna_position();
     uwb_ = std::make_unique<UwbDevice>(queue, *medium, u, run_seed);
     uwb_->on_result = [this](const uwb::RangeResult& r) { role_.on_range(r); };
   }
@@ -98,7 +99,7 @@ void Drone::tick() {
     controller_.reset();
   }
   body_.step(rpm, dt);
-  if (uwb_) uwb_->set_position(body_.state().position_m);
+  if (uwb_) uwb_->set_position(antenna_position());
   if (ticks_ % log_every_ == 0) {
     DroneSample s;
     s.t_s = time_s();

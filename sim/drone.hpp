@@ -25,7 +25,8 @@ namespace landloc::sim {
 struct DroneConfig {
   uint32_t key = 0;  // stable identity for random streams
   Eigen::Vector3d start_position = Eigen::Vector3d::Zero();  // where the drone really stands
-  double start_yaw_rad = 0.0;
+  double start_yaw_rad = 0.0;        // the heading its estimator and commander start with
+  double start_yaw_error_rad = 0.0;  // true heading − start_yaw_rad (a hand-placed drone's error)
   // Where its estimator (and so its commander) believes it starts, when that differs from the
   // truth: e.g. the nominal take-off point of a hand-placed anchor-drone, or the origin of its
   // own frame before self-localization.
@@ -48,6 +49,11 @@ struct DroneConfig {
   double log_rate_hz = 100.0;
   // A UWB device for this drone (nullopt: no radio).
   std::optional<UwbDeviceConfig> uwb;
+  // Where the Loco deck's antenna sits relative to the body origin (the point the mocap tracks and
+  // the EKF estimates), body frame: UTIL's measured offset for a Crazyflie with the deck on top
+  // (data/README §2; without it log00's TWR residual σ is 0.073 m instead of 0.046 m). The EKF's
+  // range model does not know it, like the stock one (REFERENCE.md §4).
+  Eigen::Vector3d uwb_antenna_offset_m{-0.01245, 0.00127, 0.0908};
 };
 
 struct DroneSample {
@@ -105,6 +111,10 @@ class Drone final : public swarm::AnchorRangeSink {
   const SensorRecord& sensor_record() const { return sensors_; }
   double time_s() const { return to_seconds(queue_.now()); }
   Eigen::Vector3d estimated_position() const { return estimator_.state().position.cast<double>(); }
+  // The true position of the UWB antenna (the body origin plus the rotated deck offset).
+  Eigen::Vector3d antenna_position() const {
+    return body_.state().position_m + body_.state().attitude * config_.uwb_antenna_offset_m;
+  }
   // Ranges fused / rejected by the range gate (from the estimator's status).
   const est::SourceStatus& range_status() const { return estimator_.status(est::Source::Range); }
   uint32_t ranges_received() const { return role_.counters().ranges; }

@@ -19,6 +19,13 @@ constexpr double kRampS = 1.5;        // the commander's circle ramps (excluded 
 
 double energy_j(UwbDevice* d, EventQueue& q) { return d->radio().energy().energy_j(q.now()); }
 
+// A hand-placed drone's heading error (MissionConfig::placement_yaw_sigma_rad), from a stream of
+// its own so that adding it left every other draw of the run as it was.
+double hand_placed_yaw_error(const MissionConfig& cfg, uint32_t drone_key) {
+  Rng r = Rng::stream(cfg.seed, {0x4a4d, drone_key});
+  return r.normal(0.0, cfg.placement_yaw_sigma_rad);
+}
+
 }  // namespace
 
 const char* to_string(System s) {
@@ -92,6 +99,9 @@ MissionResult run_mission(const MissionConfig& cfg) {
     c.key = 100u + static_cast<uint32_t>(i);
     const Eigen::Vector3d target(kAdTargets[i].x(), kAdTargets[i].y(), 0.0);
     out.ads[i].target = target;
+    // Every drone is put down by hand with a heading error its EKF does not know (own stream, so
+    // the other draws stay as they were).
+    c.start_yaw_error_rad = hand_placed_yaw_error(cfg, c.key);
     if (cfg.system == System::IdealLanding) {
       c.start_position = target;  // put down exactly on the target (paper §IV-A)
     } else {
@@ -253,6 +263,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     c.start_position = {cfg.circle_radius_m * std::cos(phase), cfg.circle_radius_m * std::sin(phase), 0.0};
     c.known_start = false;
     c.unknown_start_xy_std_m = 2.0;
+    c.start_yaw_error_rad = hand_placed_yaw_error(cfg, c.key);
     c.believed_start = Eigen::Vector3d::Zero();
     c.mission.anchors = static_cast<uint8_t>(m);
     c.record_sensors = cfg.record_md_sensors;

@@ -37,10 +37,16 @@ struct MissionConfig {
   int mission_drones = 4;  // 1 … swarm::kMaxMissionDrones (128)
   uint64_t seed = 1;
   ChannelParams channel{};
-  // ADs are put down by hand at their take-off points: N(0, σ) per axis (assumed 5 cm). The
-  // automatic-landing EKF starts at the nominal point; the self-localizing frame is tied to AD0's
-  // nominal point and the AD0→AD1 direction, so this error reaches both.
+  // ADs are put down by hand — on their take-off points, or on the targets for ideal landing:
+  // N(0, σ) per axis (assumed 5 cm). The automatic-landing EKF starts at the nominal point; the
+  // self-localizing frame is tied to AD0's nominal point and the AD0→AD1 direction, so this error
+  // reaches both; ideal-landing ADs announce the target.
   double placement_sigma_m = 0.05;
+  // Every drone (AD or MD) is put down with its heading off by N(0, σ), which its EKF (starting at
+  // yaw 0) does not know and the flow cannot observe: the UTIL drones' mocap heading at rest before
+  // take-off was −1.11°, −0.79° and −2.54° (RMS 1.66°, eval/heading_drift,
+  // tests/eval/heading_drift_test.cpp).
+  double placement_yaw_sigma_rad = 1.7 * 0.017453292519943295;
   double ad_cruise_height_m = 0.5;
   double ad_speed_mps = 0.5;
   double circle_radius_m = 1.5;          // paper §V-A

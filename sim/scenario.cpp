@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include "core/swarm/tdma_schedule.hpp"
@@ -170,8 +171,11 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
     in.number(s, "circle", "duration_s", 5.0, 600.0, &c.circle_duration_s);
   }
   if (in.section(root, "anchors", &s)) {
-    in.only_keys(s, "anchors", {"placement_sigma_m", "cruise_height_m", "speed_mps"});
+    in.only_keys(s, "anchors", {"placement_sigma_m", "placement_yaw_sigma_deg", "cruise_height_m", "speed_mps"});
     in.number(s, "anchors", "placement_sigma_m", 0.0, 1.0, &c.placement_sigma_m);
+    double yaw_deg = c.placement_yaw_sigma_rad * 180.0 / std::numbers::pi;
+    in.number(s, "anchors", "placement_yaw_sigma_deg", 0.0, 45.0, &yaw_deg);
+    c.placement_yaw_sigma_rad = yaw_deg * std::numbers::pi / 180.0;
     in.number(s, "anchors", "cruise_height_m", 0.2, 2.0, &c.ad_cruise_height_m);
     in.number(s, "anchors", "speed_mps", 0.1, 2.0, &c.ad_speed_mps);
   }

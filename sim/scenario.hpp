@@ -6,7 +6,7 @@
 //   mission_drones: 4              # 1..128
 //   seed: 1
 //   circle:   {radius_m: 1.5, height_m: 0.8, mean_speed_mps: 0.95, duration_s: 30}
-//   anchors:  {placement_sigma_m: 0.05, cruise_height_m: 0.5, speed_mps: 0.5}
+//   anchors:  {placement_sigma_m: 0.05, placement_yaw_sigma_deg: 1.7, cruise_height_m: 0.5, speed_mps: 0.5}
 //   tdma:     {slot_us: 3000}
 //   asl:      {measurements_per_pair: 100}
 //   channel:  {rx_noise_sigma_m: 0.098, link_bias_mean_m: 0, link_bias_sigma_m: 0.05,

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,7 +21,7 @@ system: self-localizing
 mission_drones: 8
 seed: 42
 circle: {radius_m: 1.2, height_m: 1.0, mean_speed_mps: 0.5, duration_s: 20}
-anchors: {placement_sigma_m: 0.02, cruise_height_m: 0.6, speed_mps: 0.4}
+anchors: {placement_sigma_m: 0.02, placement_yaw_sigma_deg: 3, cruise_height_m: 0.6, speed_mps: 0.4}
 tdma: {slot_us: 3500}
 asl: {measurements_per_pair: 50}
 channel: {rx_noise_sigma_m: 0.05, link_bias_mean_m: 0.01, link_bias_sigma_m: 0.03, nlos_probability: 0.01,
@@ -31,6 +33,7 @@ channel: {rx_noise_sigma_m: 0.05, link_bias_mean_m: 0.01, link_bias_sigma_m: 0.0
   EXPECT_EQ(r.config.seed, 42u);
   EXPECT_DOUBLE_EQ(r.config.circle_radius_m, 1.2);
   EXPECT_DOUBLE_EQ(r.config.ad_speed_mps, 0.4);
+  EXPECT_NEAR(r.config.placement_yaw_sigma_rad, 3.0 * std::numbers::pi / 180.0, 1e-12);
   EXPECT_EQ(r.config.slot_us, 3500u);
   EXPECT_EQ(r.config.asl_measurements_per_pair, 50);
   EXPECT_DOUBLE_EQ(r.config.channel.packet_loss, 0.05);
@@ -102,6 +105,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system: lps\ncircle:\n  mean_speed_mps: .nan\n", "circle.mean_speed_mps", 3},  // NaN
         BadCase{"system: lps\nanchors:\n  speed_mps: 0\n", "anchors.speed_mps", 3},       // zero speed
         BadCase{"system: lps\nanchors:\n  placement_sigma_m: 5\n", "anchors.placement_sigma_m", 3},
+        BadCase{"system: lps\nanchors:\n  placement_yaw_sigma_deg: -1\n", "anchors.placement_yaw_sigma_deg", 3},
         BadCase{"system: lps\ntdma:\n  slot_us: 1000\n", "tdma.slot_us", 3},              // slot shorter than an exchange
         BadCase{"system: lps\nasl:\n  measurements_per_pair: 0\n", "asl.measurements_per_pair", 3},
         BadCase{"system: lps\nchannel:\n  packet_loss: 1.5\n", "channel.packet_loss", 3},  // probability > 1
