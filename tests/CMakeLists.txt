@@ -33,7 +33,7 @@ file(GLOB LANDLOC_AREA_TESTS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/eval/*_test.cpp)
 target_sources(landloc_tests PRIVATE ${LANDLOC_AREA_TESTS})
-target_link_libraries(landloc_tests PRIVATE landloc_sim landloc_io landloc_io_sim landloc_eval GTest::gtest GTest::gtest_main)
+target_link_libraries(landloc_tests PRIVATE landloc_experiment landloc_sim landloc_io landloc_io_sim landloc_eval GTest::gtest GTest::gtest_main)
 target_compile_definitions(landloc_tests PRIVATE LANDLOC_SHARED_DATA="${LANDLOC_SHARED_DATA}"
                                                  LANDLOC_CLI="$<TARGET_FILE:landloc>")
 add_dependencies(landloc_tests landloc)  # the malformed-scenario table also runs through the CLI

@@ -3,6 +3,7 @@
 //   landloc run SCENARIO.yaml --out DIR      one mission: summary.json, md<j>.csv, ranges.csv
 //   landloc reproduce --out DIR              the paper's matrix, table, results.json, figures
 //   landloc faults DIR --out OUT             fault scenarios against their fault-free twins
+//   landloc rates --out OUT                  what the MDs' update rate costs, under channel variants
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -19,6 +20,7 @@
 
 #include "apps/landloc/experiment.hpp"
 #include "apps/landloc/faults_command.hpp"
+#include "apps/landloc/rates_command.hpp"
 #include "apps/landloc/parallel_runs.hpp"
 #include "apps/landloc/output_files.hpp"
 #include "eval/log_replay.hpp"
@@ -322,8 +324,15 @@ int main(int argc, char** argv) {
   fc->add_option("--out", faults.out_dir, "output directory (faults.json)")->required();
   fc->add_option("--repetitions", faults.repetitions, "seeds per scenario (the file's seed, +1, …)");
   fc->add_option("--jobs", faults.jobs, "missions run in parallel");
+  app::RatesOptions rates;
+  rates.jobs = jobs;
+  auto* rc = app.add_subcommand("rates", "what the MDs' update rate costs (ideal landing, 4/8/16 MDs, channel variants)");
+  rc->add_option("--out", rates.out_dir, "output directory (rates.json)")->required();
+  rc->add_option("--repetitions", rates.repetitions, "seeds per cell (1, 2, …)");
+  rc->add_option("--jobs", rates.jobs, "missions run in parallel");
   CLI11_PARSE(app, argc, argv);
   if (*fc) return app::faults_command(faults);
+  if (*rc) return app::rates_command(rates);
   if (*run) return run_command(scenario, out, usd_logs);
   if (*replay) return replay_command(log_path, anchors_path, tag_offset, init_from_truth, features, out, !no_figures);
   return reproduce_command(out, repetitions, circle_s, jobs, !no_figures);
