@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "io/sim_log/sim_usd_log.hpp"
@@ -51,6 +52,43 @@ TEST(FlowResiduals, ALoggedGapIsOneReadingNotSeveral) {
   EXPECT_DOUBLE_EQ(flow_record_interval_s(0.0102, 0.010), 0.0102);
   EXPECT_DOUBLE_EQ(flow_record_interval_s(0.020, 0.010), 0.010);
   EXPECT_DOUBLE_EQ(flow_record_interval_s(0.040, 0.010), 0.010);
+}
+
+// Near the floor with the motors running (take-off, the landing's last second) the deck keeps
+// reporting, far from what an estimator flooring the height at 0.1 m expects: each episode would
+// move such an estimator by several centimetres (README "Checked against real data"). These are
+// the numbers behind the simulated deck's near-ground error (sim/sensors/flow_sensor.hpp).
+NearGroundFlowStats near_ground(const std::string& log) {
+  const auto read = io::read_usd_log_file(kUtil + log);
+  EXPECT_TRUE(read.ok()) << read.error.message;
+  return near_ground_flow(read.log, ReplayConfig{});
+}
+
+TEST(FlowNearGround, TheRealDeckMisleadsAFlooredEstimatorAtTakeOffAndLanding) {
+  double motion_ss = 0, sigma_ss = 0;
+  int episodes = 0;
+  for (const char* log : {"tdoa3-flight-0425-traj13/0425-traj13", "tdoa2-flight-0425-traj1/0425-traj1"}) {
+    const NearGroundFlowStats s = near_ground(log);
+    ASSERT_TRUE(s.error.empty()) << s.error;
+    ASSERT_EQ(s.episodes.size(), 2u) << log;  // the take-off and the landing
+    EXPECT_LT(s.episodes[0].from_s, 2.0);
+    EXPECT_GT(s.episodes[1].from_s, 40.0);
+    for (const auto& e : s.episodes) {
+      EXPECT_GT(e.duration_s, 0.4);
+      EXPECT_LT(e.duration_s, 1.5);
+      ::testing::Test::RecordProperty("episode_" + std::to_string(episodes++),
+                                      std::to_string(e.duration_s) + " s, " + std::to_string(e.spurious_motion_m[0]) + " / " +
+                                          std::to_string(e.spurious_motion_m[1]) + " m");
+    }
+    motion_ss += s.spurious_motion_rms_m * s.spurious_motion_rms_m;
+    sigma_ss += 0.5 * (s.error_sigma[0] * s.error_sigma[0] + s.error_sigma[1] * s.error_sigma[1]);
+    EXPECT_GT(s.lag1_correlation, 0.3);  // not white: measured 0.5
+  }
+  const double motion_rms = std::sqrt(motion_ss / 2), sigma = std::sqrt(sigma_ss / 2);
+  ::testing::Test::RecordProperty("spurious_motion_rms_m", std::to_string(motion_rms));
+  ::testing::Test::RecordProperty("error_sigma", std::to_string(sigma));
+  EXPECT_NEAR(motion_rms, 0.055, 0.02);  // per axis and episode; measured 0.040–0.068 m
+  EXPECT_NEAR(sigma, 1.1, 0.3);          // per reading, estimator units (in flight: 0.135)
 }
 
 // The simulated Flow deck, through the same analysis: slope near 1 (its per-drone scale error is

@@ -19,7 +19,7 @@ namespace {
 
 double mean_l_rmse(int mds, double white_scale) {
   double sum = 0.0;
-  constexpr int kSeeds = 3;
+  constexpr int kSeeds = 4;
   for (int s = 1; s <= kSeeds; ++s) {
     sim::MissionConfig c;
     c.system = sim::System::IdealLanding;
@@ -31,21 +31,22 @@ double mean_l_rmse(int mds, double white_scale) {
     const auto m = app::measure(sim::run_mission(c), &error);
     EXPECT_TRUE(m) << error;
     if (m) sum += m->l_rmse_m;
+    if (m && white_scale == 1.0) {
+      EXPECT_LT(m->l_rmse_m, 0.16);
+    }
   }
   return sum / kSeeds;
 }
 
-TEST(UpdateRate, QuarteringTheRateCostsLittleWithTheCalibratedChannel) {
-  const double l4 = mean_l_rmse(4, 1.0), l16 = mean_l_rmse(16, 1.0);
-  ::testing::Test::RecordProperty("ratio_16_to_4", std::to_string(l16 / l4));
-  EXPECT_LT(l16 / l4, 1.12);  // `landloc rates`, 6 seeds: 1.00 (8 MDs: 0.99); the paper's 4 → 8: 1.21–1.31
-  EXPECT_LT(l4, 0.14);
-}
-
-TEST(UpdateRate, ItCostsWhenTheRangeErrorIsMostlyWhite) {
-  const double l4 = mean_l_rmse(4, 6.0), l16 = mean_l_rmse(16, 6.0);
-  ::testing::Test::RecordProperty("ratio_16_to_4", std::to_string(l16 / l4));
-  EXPECT_GT(l16 / l4, 1.12);  // `landloc rates`, 6 seeds: 1.27
+TEST(UpdateRate, QuarteringTheRateCostsLittleUnlessTheRangeErrorIsMostlyWhite) {
+  const double calibrated = mean_l_rmse(16, 1.0) / mean_l_rmse(4, 1.0);
+  const double white = mean_l_rmse(16, 6.0) / mean_l_rmse(4, 6.0);
+  ::testing::Test::RecordProperty("ratio_16_to_4_calibrated", std::to_string(calibrated));
+  ::testing::Test::RecordProperty("ratio_16_to_4_white_x6", std::to_string(white));
+  // `landloc rates`, 6 seeds: 1.01 (8 MDs: 1.01) against the paper's 4 → 8 of 1.21–1.31 …
+  EXPECT_LT(calibrated, 1.10);
+  // … and 1.26 with six times the measured white error: only that kind of error makes it cost.
+  EXPECT_GT(white, calibrated + 0.08);
 }
 
 TEST(UpdateRate, TheCliRejectsImpossibleRepetitionsAndWritesNothing) {

@@ -65,11 +65,12 @@ TEST(FlowSensor, ScaleErrorIsDrawnPerDrone) {
   EXPECT_NEAR(std::sqrt(ss / n), 0.03, 0.003);
 }
 
-TEST(FlowSensor, NoDataTooLowOrOverATexturelessFloor) {
+TEST(FlowSensor, NoDataTooLowWithTheMotorsOffOrOverATexturelessFloor) {
   FlowSensor flow(FlowSensorParams{}, Rng(23));
   const Eigen::Vector3d v(0.2, 0, 0), w(0, 0, 0);
   const Eigen::Quaterniond level = Eigen::Quaterniond::Identity();
   EXPECT_FALSE(flow.measure(v, 0.09, level, w));
+  EXPECT_TRUE(flow.measure(v, 0.09, level, w, /*motors_running=*/true));
   EXPECT_TRUE(flow.measure(v, 0.11, level, w));
   flow.set_textured_floor(false);
   EXPECT_FALSE(flow.measure(v, 0.8, level, w));
@@ -77,6 +78,48 @@ TEST(FlowSensor, NoDataTooLowOrOverATexturelessFloor) {
   EXPECT_TRUE(flow.measure(v, 0.8, level, w));
   // A drone resting on the floor gets nothing either.
   EXPECT_FALSE(flow.measure(Quadrotor(QuadrotorParams{}, Rng(1))));
+}
+
+}  // namespace
+}  // namespace landloc::sim
+
+namespace landloc::sim {
+namespace {
+
+// Below the focus height with the motors running, a still drone's deck reports a correlated error
+// of σ near_ground_error_sigma_px: the floored estimator reads it as motion (README "Checked
+// against real data": 5.0 cm per axis per episode on the UTIL flights).
+TEST(FlowSensor, NearTheGroundWithTheMotorsRunningAStillDroneSeesACorrelatedError) {
+  FlowSensorParams p;
+  p.integer_counts = false;
+  p.noise_px = 0.0;
+  p.scale_error = 0.0;
+  const Eigen::Vector3d still(0, 0, 0);
+  const Eigen::Quaterniond level = Eigen::Quaterniond::Identity();
+  double ss = 0, lag = 0, prev = 0, episode_sum_ss = 0;
+  int n = 0;
+  constexpr int kEpisodes = 400, kReadings = 90;  // ≈ 0.9 s each, like the real ones
+  for (int e = 0; e < kEpisodes; ++e) {
+    FlowSensor flow(p, Rng::stream(31, {static_cast<uint64_t>(e)}));
+    double sum = 0;
+    for (int k = 0; k < kReadings; ++k) {
+      const auto m = flow.measure(still, 0.02, level, still, true);
+      ASSERT_TRUE(m);
+      ss += m->dpixel_x * m->dpixel_x;
+      if (k > 0) lag += m->dpixel_x * prev;
+      prev = m->dpixel_x;
+      sum += m->dpixel_x;
+      ++n;
+    }
+    episode_sum_ss += sum * sum;
+    EXPECT_FALSE(flow.measure(still, 0.02, level, still, false));  // motors off: nothing, the episode ends
+  }
+  const double sigma = std::sqrt(ss / n);
+  EXPECT_NEAR(sigma, 1.1, 0.05);
+  EXPECT_NEAR(lag / ss, std::exp(-0.01 / 0.03), 0.05);
+  // As displacement at the floored 0.1 m: 0.1·θpix/Npix per unit.
+  const double motion_rms = std::sqrt(episode_sum_ss / kEpisodes) * 0.1 * 0.71674 / 35.0;
+  EXPECT_NEAR(motion_rms, 0.050, 0.008);  // the real episodes: 5.0 cm RMS per axis
 }
 
 }  // namespace
