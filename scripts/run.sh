@@ -3,13 +3,18 @@
 # The main job: the paper's experiments in simulation (`landloc reproduce`: 3 systems + the LPS
 # baseline × 4 and 8 mission-drones × 5 repetitions), its table beside the paper's numbers,
 # out/reproduce/results.json and the figures; the fault scenarios against their fault-free twins
-# (out/faults/faults.json); then the benches, which write bench/results.json.
+# (out/faults/faults.json); the 20-seed matrix (out/reproduce-20) and the update-rate table
+# (out/rates/rates.json); then the benches, which write bench/results.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset default
 cmake --build --preset default -j"$(nproc)"
 build/default/apps/landloc/landloc reproduce --out out/reproduce
+# The same matrix on 20 seeds: the paper's 5 leave the means uncertain by about ±2 cm.
+build/default/apps/landloc/landloc reproduce --out out/reproduce-20 --repetitions 20 --no-figures
+# What the MDs' update rate costs (why 8 MDs are no worse than 4 here).
+build/default/apps/landloc/landloc rates --out out/rates
 build/default/apps/landloc/landloc faults scenarios/faults --out out/faults --repetitions 5
 build/default/bench/landloc_bench_uwb --out bench/results.json
 build/default/bench/landloc_bench_ekf --out bench/results.json
