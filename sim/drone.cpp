@@ -103,12 +103,12 @@ void Drone::tick() {
   if (ticks_ % log_every_ == 0) {
     DroneSample s;
     s.t_s = time_s();
-    s.truth = body_.state().position_m;
+    s.truth = mocap_position();
     s.estimate = estimated_position();
     s.setpoint = sp.position_m;
     s.airborne = body_.contact() == GroundContact::Airborne;
     log_.push_back(s);
-    if (rec) sensors_.pose.push_back({s.t_s, body_.state().position_m, body_.state().attitude});
+    if (rec) sensors_.pose.push_back({s.t_s, s.truth, body_.state().attitude});
   }
   ++ticks_;
   next_ = queue_.schedule_in(period_, [this] { tick(); });

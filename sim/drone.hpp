@@ -49,10 +49,15 @@ struct DroneConfig {
   double log_rate_hz = 100.0;
   // A UWB device for this drone (nullopt: no radio).
   std::optional<UwbDeviceConfig> uwb;
-  // Where the Loco deck's antenna sits relative to the body origin (the point the mocap tracks and
-  // the EKF estimates), body frame: UTIL's measured offset for a Crazyflie with the deck on top
-  // (data/README §2; without it log00's TWR residual σ is 0.073 m instead of 0.046 m). The EKF's
-  // range model does not know it, like the stock one (REFERENCE.md §4).
+  // The simulated body point is where the Flow deck's ToF measures from (its zero), so it is what
+  // the EKF's height is. A mocap system tracks another point: on the UTIL Crazyflies the pose
+  // origin flies 3.1–3.3 cm above the ToF's zero at 0.3–1.3 m (median pose z − ToF·R22, both
+  // flights) — the truth every metric compares with, as the paper's mocap did.
+  double mocap_origin_above_body_m = 0.032;
+  // Where the Loco deck's antenna sits relative to the mocap origin, body frame: UTIL's measured
+  // offset for a Crazyflie with the deck on top (data/README §2; without it log00's TWR residual σ
+  // is 0.073 m instead of 0.046 m). The EKF's range model does not know it, like the stock one
+  // (REFERENCE.md §4).
   Eigen::Vector3d uwb_antenna_offset_m{-0.01245, 0.00127, 0.0908};
 };
 
@@ -75,7 +80,7 @@ struct SensorRecord {
     Eigen::Vector3d position;
     Eigen::Quaterniond attitude;
   };
-  std::vector<Pose> pose;  // truth, at the log rate, as a mocap system would send it
+  std::vector<Pose> pose;  // truth at the log rate, as a mocap system would send it (its origin)
 };
 
 struct RangeSample {
@@ -83,7 +88,7 @@ struct RangeSample {
   uint8_t anchor_id = 0;
   float range_m = 0.0f;
   Eigen::Vector3f anchor_m = Eigen::Vector3f::Zero();  // as announced in the poll
-  Eigen::Vector3d truth_m = Eigen::Vector3d::Zero();   // this drone's true position then
+  Eigen::Vector3d truth_m = Eigen::Vector3d::Zero();   // this drone's true body point then (the ToF's zero)
 };
 
 class Drone final : public swarm::AnchorRangeSink {
@@ -111,10 +116,12 @@ class Drone final : public swarm::AnchorRangeSink {
   const SensorRecord& sensor_record() const { return sensors_; }
   double time_s() const { return to_seconds(queue_.now()); }
   Eigen::Vector3d estimated_position() const { return estimator_.state().position.cast<double>(); }
-  // The true position of the UWB antenna (the body origin plus the rotated deck offset).
-  Eigen::Vector3d antenna_position() const {
-    return body_.state().position_m + body_.state().attitude * config_.uwb_antenna_offset_m;
+  // Where a mocap system would put the drone (DroneConfig::mocap_origin_above_body_m).
+  Eigen::Vector3d mocap_position() const {
+    return body_.state().position_m + body_.state().attitude * Eigen::Vector3d(0, 0, config_.mocap_origin_above_body_m);
   }
+  // The true position of the UWB antenna (the mocap origin plus the rotated deck offset).
+  Eigen::Vector3d antenna_position() const { return mocap_position() + body_.state().attitude * config_.uwb_antenna_offset_m; }
   // Ranges fused / rejected by the range gate (from the estimator's status).
   const est::SourceStatus& range_status() const { return estimator_.status(est::Source::Range); }
   uint32_t ranges_received() const { return role_.counters().ranges; }

@@ -43,7 +43,7 @@ TEST(DeadReckoning, TheSimulatedCrazyflieDriftsAlike) {
   const sim::MissionResult r = sim::run_mission(c);
   ASSERT_TRUE(r.error.empty()) << r.error;
   ReplayConfig cfg;
-  cfg.tag_offset_m.setZero();  // the simulated tag sits at the body origin
+  cfg.tag_offset_m.setZero();  // horizontal drift only: the pose's height offset does not matter
   const io::UsdLog log = io::usd_log_of(r.mds[0].sensors, r.mds[0].range_log);
   const auto w = dead_reckoning_drift(log, cfg, 6.0, 1.0);
   ASSERT_GT(w.size(), 10u);

@@ -102,7 +102,9 @@ TEST(FlowResiduals, TheSimulatedFlowDeckLooksLikeTheRealOne) {
   ASSERT_TRUE(r.error.empty()) << r.error;
   ReplayConfig cfg;
   cfg.tag_offset_m.setZero();
-  const FlowResidualStats s = flow_residuals(io::usd_log_of(r.mds[0].sensors, r.mds[0].range_log), cfg, 0.0);
+  // The simulated pose is the mocap origin, this far above the point the deck measures from.
+  const double deck_below = sim::DroneConfig{}.mocap_origin_above_body_m;
+  const FlowResidualStats s = flow_residuals(io::usd_log_of(r.mds[0].sensors, r.mds[0].range_log), cfg, deck_below);
   ASSERT_TRUE(s.error.empty()) << s.error;
   for (int ax = 0; ax < 2; ++ax) {
     EXPECT_NEAR(s.slope[ax], 1.0, 0.1) << "axis " << ax;

@@ -38,7 +38,7 @@ TEST(EvalSimLog, ASimulatedFlightReplaysLikeTheOnlineRun) {
   EXPECT_NEAR((*log.column("estTOF", "range.zrange"))[0], md.sensors.tof[0].second.distance_m * 1e3, 0.51);
 
   // Replay with the on-line drone's settings: full-accelerometer model, its range σ, the
-  // anchors as the MD received them, antenna at the body origin, the same unknown start.
+  // anchors as the MD received them, the estimate compared at the pose, the same unknown start.
   eval::ReplayConfig cfg;
   for (const auto& r : md.range_log) cfg.anchors[r.anchor_id] = r.anchor_m.cast<double>();
   cfg.tag_offset_m.setZero();
