@@ -10,11 +10,14 @@ packages=(
   gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   python3-matplotlib python3-numpy
   clang libclang-rt-14-dev  # scripts/fuzz.sh: clang++ and the libFuzzer runtime (libclang_rt.fuzzer)
+  nodejs chromium  # `landloc view`: three.js bundled at build time (npm); its test drives headless Chromium
 )
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# npm comes with some nodejs builds (NodeSource's) and as Debian's own package with Debian's nodejs.
+command -v npm >/dev/null 2>&1 || dpkg-query -W -f='${Status}' npm 2>/dev/null | grep -q "install ok installed" || missing+=(npm)
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
   exit 0

@@ -51,6 +51,9 @@ include(${PROJECT_SOURCE_DIR}/ports/crazyflie/port_tests.cmake OPTIONAL)
 add_test(NAME plot_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval/plot_scripts_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_scripts)
 set_tests_properties(plot_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+# `landloc view`: its inputs, its data functions and its pages in headless Chromium (label viewer).
+add_subdirectory(viewer)
+
 # The fault scenarios (issue 7): whole missions under packet loss, NLOS, clock offsets, foreign
 # traffic, a late MD and dead ADs; ctest label `fault`.
 add_executable(landloc_fault_tests faults/fault_scenarios_test.cpp)

@@ -4,6 +4,7 @@
 //   landloc reproduce --out DIR              the paper's matrix, table, results.json, figures
 //   landloc faults DIR --out OUT             fault scenarios against their fault-free twins
 //   landloc rates --out OUT                  what the MDs' update rate costs, under channel variants
+//   landloc view DIR                         DIR/view.html: a 3D viewer of a run or replay output
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -23,6 +24,7 @@
 #include "apps/landloc/rates_command.hpp"
 #include "apps/landloc/parallel_runs.hpp"
 #include "apps/landloc/output_files.hpp"
+#include "apps/landloc/view/view_command.hpp"
 #include "eval/log_replay.hpp"
 #include "io/sim_log/sim_usd_log.hpp"
 #include "io/usd_log_reader.hpp"
@@ -123,6 +125,7 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
     j["estimated_bias"]["accel_mps2"] = {r.accel_bias_mps2.x(), r.accel_bias_mps2.y(), r.accel_bias_mps2.z()};
   }
   for (const auto& [id, b] : r.range_bias_m) j["estimated_bias"]["range_m"][std::to_string(id)] = b;
+  for (const auto& [id, p] : cfg.anchors) j["anchors_m"][std::to_string(id)] = {p.x(), p.y(), p.z()};  // for `view`
   if (r.evaluated > 0) {
     j["rmse_m"] = {{"3d", r.rmse_3d_m}, {"xy", r.rmse_xy_m}, {"z", r.rmse_z_m}};
   } else {
@@ -330,7 +333,11 @@ int main(int argc, char** argv) {
   rc->add_option("--out", rates.out_dir, "output directory (rates.json)")->required();
   rc->add_option("--repetitions", rates.repetitions, "seeds per cell (1, 2, …)");
   rc->add_option("--jobs", rates.jobs, "missions run in parallel");
+  std::string view_dir;
+  auto* vc = app.add_subcommand("view", "write DIR/view.html: a 3D viewer (browser, offline) of a run or replay output");
+  vc->add_option("dir", view_dir, "output directory of `landloc run` or `landloc replay`")->required();
   CLI11_PARSE(app, argc, argv);
+  if (*vc) return app::view_command(view_dir);
   if (*fc) return app::faults_command(faults);
   if (*rc) return app::rates_command(rates);
   if (*run) return run_command(scenario, out, usd_logs);
