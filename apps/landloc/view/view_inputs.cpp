@@ -81,7 +81,8 @@ bool read_csv(const std::string& path, const std::vector<std::string>& header, c
     }
     if (line.empty() && pos >= text.size()) break;  // the final newline
     if (fields.size() != header.size()) {
-      *error = where + std::to_string(fields.size()) + " fields, expected " + std::to_string(header.size());
+      *error = where + std::to_string(fields.size()) + (fields.size() == 1 ? " field" : " fields") + ", expected " +
+               std::to_string(header.size());
       return false;
     }
     for (size_t k = 0; k < fields.size(); ++k) {
