@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   python3-matplotlib python3-numpy
+  parallel slurm-wlm munge time  # landloc sweep engines (scripts/sweep_parallel.sh, sweep_slurm.sbatch) and their tests; bench/sweep_speedup.sh
   clang libclang-rt-14-dev  # scripts/fuzz.sh: clang++ and the libFuzzer runtime (libclang_rt.fuzzer)
 )
 missing=()

@@ -18,14 +18,14 @@ namespace {
 
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  explicit Reader(ScenarioLocator locate) : locate_(std::move(locate)) {}
   bool failed() const { return !error_.empty(); }
   const std::string& error() const { return error_; }
 
   void fail(const YAML::Node& node, const std::string& key, const std::string& what) {
     if (failed()) return;
     std::ostringstream s;
-    s << file_ << ":" << (node.Mark().line + 1) << ": " << key << ": " << what;
+    s << locate_(key, node.Mark().line + 1) << ": " << key << ": " << what;
     error_ = s.str();
   }
 
@@ -121,7 +121,7 @@ class Reader {
     if (v.IsNull()) return "null";
     return "scalar";
   }
-  std::string file_;
+  ScenarioLocator locate_;
   std::string error_;
 };
 
@@ -150,7 +150,16 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
     r.error = file_name + ":1: the scenario must be a map of keys (system, mission_drones, …)";
     return r;
   }
-  Reader in(file_name);
+  return parse_scenario_document(root, [&](const std::string&, int line) { return file_name + ":" + std::to_string(line); });
+}
+
+ScenarioResult parse_scenario_document(const YAML::Node& root, const ScenarioLocator& locate) {
+  ScenarioResult r;
+  if (!root.IsMap()) {
+    r.error = locate("", 1) + ": the scenario must be a map of keys (system, mission_drones, …)";
+    return r;
+  }
+  Reader in(locate);
   MissionConfig& c = r.config;
   in.only_keys(root, "", {"system", "mission_drones", "seed", "circle", "anchors", "tdma", "asl", "channel", "faults"});
   const YAML::Node sys = root["system"];

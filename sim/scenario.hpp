@@ -16,9 +16,14 @@
 //              late_md_join_s: 8, ad_failure: {index: 2, after_s: 5}, asl_leader_failure: false}
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "sim/mission.hpp"
+
+namespace YAML {
+class Node;
+}
 
 namespace landloc::sim {
 
@@ -30,6 +35,12 @@ struct ScenarioResult {
 
 ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& file_name = "scenario");
 ScenarioResult load_scenario(const std::string& path);
+
+// The same checks on an already loaded document whose nodes may come from several files (a
+// sweep's grid sets keys of a base scenario): `locate(key, line)` gives the "<file>:<line>" an
+// error about `key` names, `line` being where the offending node was read.
+using ScenarioLocator = std::function<std::string(const std::string& key, int line)>;
+ScenarioResult parse_scenario_document(const YAML::Node& root, const ScenarioLocator& locate);
 bool parse_system(const std::string& name, System* out);
 
 }  // namespace landloc::sim

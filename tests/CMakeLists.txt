@@ -57,3 +57,13 @@ add_executable(landloc_fault_tests faults/fault_scenarios_test.cpp)
 target_link_libraries(landloc_fault_tests PRIVATE landloc_sim GTest::gtest GTest::gtest_main)
 target_compile_definitions(landloc_fault_tests PRIVATE LANDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(landloc_fault_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fault)
+
+# Studies (issue 17): the tiny grid through GNU parallel in 2 shards against the unsharded merge,
+# and as a Slurm array job on a single-node cluster the script starts and stops (label `slurm`);
+# each skipped (77) with a notice where its engine cannot run.
+add_test(NAME sweep_parallel_shards_match_unsharded
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_parallel_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:landloc> ${CMAKE_CURRENT_BINARY_DIR}/sweep_parallel)
+set_tests_properties(sweep_parallel_shards_match_unsharded PROPERTIES LABELS sweep SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME sweep_slurm_array_matches_unsharded
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_slurm_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:landloc> ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm)
+set_tests_properties(sweep_slurm_array_matches_unsharded PROPERTIES LABELS "sweep;slurm" SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -4,6 +4,7 @@
 //   landloc reproduce --out DIR              the paper's matrix, table, results.json, figures
 //   landloc faults DIR --out OUT             fault scenarios against their fault-free twins
 //   landloc rates --out OUT                  what the MDs' update rate costs, under channel variants
+//   landloc sweep GRID.yaml --out DIR        a study grid's cells (sharded, resumable); merge → table
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -21,6 +22,8 @@
 #include "apps/landloc/experiment.hpp"
 #include "apps/landloc/faults_command.hpp"
 #include "apps/landloc/rates_command.hpp"
+#include "apps/landloc/sweep_command.hpp"
+#include "apps/landloc/merge_command.hpp"
 #include "apps/landloc/parallel_runs.hpp"
 #include "apps/landloc/output_files.hpp"
 #include "eval/log_replay.hpp"
@@ -330,7 +333,22 @@ int main(int argc, char** argv) {
   rc->add_option("--out", rates.out_dir, "output directory (rates.json)")->required();
   rc->add_option("--repetitions", rates.repetitions, "seeds per cell (1, 2, …)");
   rc->add_option("--jobs", rates.jobs, "missions run in parallel");
+  app::SweepOptions sweep;
+  auto* sc = app.add_subcommand("sweep", "a study: every cell of GRID.yaml (base scenario x varied keys x seeds), resumable");
+  sc->add_option("grid", sweep.grid_path, "grid file (YAML: base, vary, seeds)")->required();
+  sc->add_option("--out", sweep.out_dir, "sweep directory (sweep.json, cells/<id>.json)")->required();
+  sc->add_option("--shard", sweep.shard, "run shard I of N (0 <= I < N): the cells k with k mod N = I");
+  sc->add_option("--jobs", sweep.jobs, "missions run in parallel");
+  app::MergeOptions merge;
+  auto* mc = app.add_subcommand("merge", "a sweep's cells (from one or more directories) -> TABLE.csv, TABLE.json, figures");
+  mc->add_option("dirs", merge.dirs, "sweep directories (shards)")->required();
+  mc->add_option("--out", merge.table, "table path without extension")->required();
+  bool merge_no_figures = false;
+  mc->add_flag("--no-figures", merge_no_figures, "skip the matplotlib figures");
   CLI11_PARSE(app, argc, argv);
+  if (*sc) return app::sweep_command(sweep);
+  merge.figures = !merge_no_figures;
+  if (*mc) return app::merge_command(merge);
   if (*fc) return app::faults_command(faults);
   if (*rc) return app::rates_command(rates);
   if (*run) return run_command(scenario, out, usd_logs);

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "apps/landloc/output_files.hpp"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -8,7 +11,10 @@
 namespace landloc::app {
 
 bool write_file_atomically(const std::string& path, const std::string& contents, std::string* error) {
-  const std::string tmp = path + ".tmp";
+  // A name of this process and call: two writers of the same file (a sweep's shards writing the
+  // same manifest) must not share a temporary, or one would rename the other's away.
+  static std::atomic<unsigned> calls{0};
+  const std::string tmp = path + "." + std::to_string(::getpid()) + "-" + std::to_string(calls++) + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << contents;

@@ -5,6 +5,7 @@
 
 #include <numbers>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -127,7 +128,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system: lps\n? {seed: 1}\n: 2\n", "key must be a name", 2},
         BadCase{"system: lps\ncircle:\n  ? [radius_m]\n  : 1.5\n", "circle.(key)", 3},
         BadCase{"system: lps\nseed: 1\nseed: 2\n", "seed: given twice (first on line 2)", 3},  // which one?
-        BadCase{"system: lps\ntdma: {slot_us: 3000, slot_us: 9000}\n", "tdma.slot_us", 2}));
+        BadCase{"system: lps\ntdma: {slot_us: 3000, slot_us: 9000}\n", "tdma.slot_us", 2}),
+    // Readable ctest names: the case's index and the key it breaks (…/07_channel_packet_loss), not a byte dump.
+    [](const ::testing::TestParamInfo<BadCase>& p) {
+      std::string name = p.index < 10 ? "0" : "";  // (not "0" + …: GCC 12 warns falsely, -Wrestrict)
+      name += std::to_string(p.index) + '_';
+      for (const char* k = p.param.key; *k; ++k) name += std::isalnum(static_cast<unsigned char>(*k)) ? *k : '_';
+      return name;
+    });
 
 TEST(Scenario, TheFuzzersMapKeyIsAnErrorNotACrash) {
   // The input fuzz/scenario_parser_fuzz.cpp crashed on (an uncaught YAML::TypedBadConversion).
