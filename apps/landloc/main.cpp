@@ -5,6 +5,7 @@
 //   landloc faults DIR --out OUT             fault scenarios against their fault-free twins
 //   landloc rates --out OUT                  what the MDs' update rate costs, under channel variants
 //   landloc view DIR                         DIR/view.html: a 3D viewer of a run or replay output
+//   landloc sweep GRID.yaml --out DIR        a study grid's cells (sharded, resumable); merge → table
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -22,6 +23,8 @@
 #include "apps/landloc/experiment.hpp"
 #include "apps/landloc/faults_command.hpp"
 #include "apps/landloc/rates_command.hpp"
+#include "apps/landloc/sweep_command.hpp"
+#include "apps/landloc/merge_command.hpp"
 #include "apps/landloc/parallel_runs.hpp"
 #include "apps/landloc/output_files.hpp"
 #include "apps/landloc/view/view_command.hpp"
@@ -336,8 +339,23 @@ int main(int argc, char** argv) {
   std::string view_dir;
   auto* vc = app.add_subcommand("view", "write DIR/view.html: a 3D viewer (browser, offline) of a run or replay output");
   vc->add_option("dir", view_dir, "output directory of `landloc run` or `landloc replay`")->required();
+  app::SweepOptions sweep;
+  auto* sc = app.add_subcommand("sweep", "a study: every cell of GRID.yaml (base scenario x varied keys x seeds), resumable");
+  sc->add_option("grid", sweep.grid_path, "grid file (YAML: base, vary, seeds)")->required();
+  sc->add_option("--out", sweep.out_dir, "sweep directory (sweep.json, cells/<id>.json)")->required();
+  sc->add_option("--shard", sweep.shard, "run shard I of N (0 <= I < N): the cells k with k mod N = I");
+  sc->add_option("--jobs", sweep.jobs, "missions run in parallel");
+  app::MergeOptions merge;
+  auto* mc = app.add_subcommand("merge", "a sweep's cells (from one or more directories) -> TABLE.csv, TABLE.json, figures");
+  mc->add_option("dirs", merge.dirs, "sweep directories (shards)")->required();
+  mc->add_option("--out", merge.table, "table path without extension")->required();
+  bool merge_no_figures = false;
+  mc->add_flag("--no-figures", merge_no_figures, "skip the matplotlib figures");
   CLI11_PARSE(app, argc, argv);
   if (*vc) return app::view_command(view_dir);
+  if (*sc) return app::sweep_command(sweep);
+  merge.figures = !merge_no_figures;
+  if (*mc) return app::merge_command(merge);
   if (*fc) return app::faults_command(faults);
   if (*rc) return app::rates_command(rates);
   if (*run) return run_command(scenario, out, usd_logs);
