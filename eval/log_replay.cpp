@@ -15,7 +15,7 @@ constexpr double kGravity = 9.81;  // the logged accelerometer is in g
 // The deck's raw PMW3901 counts are 10× the estimator's units (measurements.hpp).
 constexpr float kFlowScale = 0.1f;
 
-enum Kind : int { kGyro, kAccel, kFlow, kTof, kRange, kTdoa, kPose };
+enum Kind : int { kGyro, kAccel, kFlow, kTof, kRange, kTdoa, kPose, kFlying };
 
 struct Stream {
   const io::EventLog* ev = nullptr;
@@ -77,6 +77,7 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
   const io::EventLog* dist = log.find("estDistance");
   const io::EventLog* tdoa = log.find("estTDOA");
   const io::EventLog* pose = log.find("estPose");
+  const io::EventLog* flying = log.find("supervisor");
   if (!gyro || !acc || gyro->size() == 0 || acc->size() == 0) {
     r.error = "the log has no estGyroscope/estAcceleration records";
     return r;
@@ -93,6 +94,9 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
   };
   if (cfg.use_flow && flow) streams.push_back({flow, kFlow, {col(flow, "motion.deltaX"), col(flow, "motion.deltaY")}});
   if (cfg.use_tof && tof) streams.push_back({tof, kTof, {col(tof, "range.zrange")}});
+  r.flying_from_log = cfg.flying == ReplayConfig::Flying::FromLog && flying && flying->size() > 0;
+  // After the sensors of its µs, before the ranges: the order of the simulated drone's step.
+  if (r.flying_from_log) streams.push_back({flying, kFlying, {col(flying, "sys.isFlying")}});
   if (has_tdoa) {
     streams.push_back({tdoa, kTdoa, {col(tdoa, "idA"), col(tdoa, "idB"), col(tdoa, "distanceDiff")}});
   } else {
@@ -131,6 +135,8 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
     for (double z : *col(pose, "locSrv.z")) airborne_seen = airborne_seen || z > cfg.airborne_min_z_m;
   }
   est::Estimator e(cfg.estimator);
+  e.set_flying(cfg.flying == ReplayConfig::Flying::Always ||
+               (cfg.flying == ReplayConfig::Flying::FromLog && !r.flying_from_log));
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const auto& [id, p] : cfg.anchors) centroid += p / static_cast<double>(cfg.anchors.size());
   bool initialised = false;
@@ -218,6 +224,7 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
         e.add_tdoa(m, t_us);
         break;
       }
+      case kFlying: e.set_flying(v(0) != 0.0); break;
       case kPose: {
         const Eigen::Vector3d p(v(0), v(1), v(2));
         Eigen::Quaterniond q(v(6), v(3), v(4), v(5));

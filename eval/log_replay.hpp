@@ -61,13 +61,20 @@ struct ReplayConfig {
   // 56–67 % of samples > 1 m off, README §7) and would lock the filter into a wrong place.
   double tdoa_min_height_m = 0.3;
   double airborne_min_z_m = 0.3;  // evaluation: pose z above this (flights); all samples if never
-  // The Crazyflie's "flying" model (thrust axis only) is the default here: on these real IMUs the
-  // full-accelerometer model drifts (0425-traj13, truth init: xy 0.296 vs 0.168 m).
-  est::EstimatorConfig estimator = flying_model();
-  static est::EstimatorConfig flying_model() {
-    est::EstimatorConfig c;
-    c.thrust_axis_only = true;
-    return c;
+  est::EstimatorConfig estimator{};
+  // Which motion model runs when (est::Estimator::set_flying):
+  // - FromLog: the drone's own flying state where the log carries it (the simulator's logs: event
+  //   "supervisor", sys.isFlying), else flying throughout: the thrust-axis model, the default for
+  //   the UTIL logs, which carry no flying state (on their real IMUs the full-accelerometer model
+  //   drifts: 0425-traj13, truth init, xy 0.296 vs 0.168 m).
+  // - Always / Never: flying (thrust-axis) / on the ground (full accelerometer) throughout.
+  enum class Flying { FromLog, Always, Never };
+  Flying flying = Flying::FromLog;
+  // --full-accel: the ground model throughout, without the attitude reversion a standing drone
+  // has (that pulls a flying one's attitude towards its start).
+  void use_full_accelerometer() {
+    flying = Flying::Never;
+    estimator.motion.ground_attitude_reversion = 0.0f;
   }
 };
 
@@ -86,6 +93,7 @@ struct ReplayResult {
   double rmse_3d_m = 0, rmse_xy_m = 0, rmse_z_m = 0;
   uint32_t fused[est::kSourceCount] = {}, rejected[est::kSourceCount] = {};
   bool had_truth = false;
+  bool flying_from_log = false;  // the log carried the flying state and the replay followed it
   // The estimator's bias states at the end of the log (est::BiasStateConfig; 0 when off).
   Eigen::Vector3d accel_bias_mps2 = Eigen::Vector3d::Zero();
   std::map<int, double> range_bias_m;  // anchor id → bias, for the anchors the log used

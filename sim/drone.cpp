@@ -11,6 +11,14 @@ uint64_t every(double rate_hz, double physics_hz) {
   const double n = std::round(physics_hz / rate_hz);
   return n < 1.0 ? 1 : static_cast<uint64_t>(n);
 }
+
+// Without the stock switch the estimator never flies: its ground model is then the plain
+// full-accelerometer one, without the attitude reversion that only a standing drone wants.
+est::EstimatorConfig estimator_config(const DroneConfig& c) {
+  est::EstimatorConfig e = c.estimator;
+  if (!c.stock_flying_switch) e.motion.ground_attitude_reversion = 0.0f;
+  return e;
+}
 }  // namespace
 
 Drone::Drone(EventQueue& queue, Medium* medium, const DroneConfig& config, uint64_t run_seed)
@@ -23,7 +31,8 @@ Drone::Drone(EventQueue& queue, Medium* medium, const DroneConfig& config, uint6
       imu_(config.imu, Rng::stream(run_seed, {kImuKey, config.key})),
       flow_(config.flow, Rng::stream(run_seed, {kFlowKey, config.key})),
       tof_(config.tof, Rng::stream(run_seed, {kTofKey, config.key})),
-      estimator_(config.estimator),
+      flying_detector_(config.flying_detector),
+      estimator_(estimator_config(config)),
       role_(config.mission, this) {
   const Eigen::Vector3f p = config.believed_start.value_or(config.start_position).cast<float>();
   if (config.known_start) {
@@ -42,6 +51,7 @@ Drone::Drone(EventQueue& queue, Medium* medium, const DroneConfig& config, uint6
   flow_every_ = every(config.flow.rate_hz, config.physics_rate_hz);
   tof_every_ = every(config.tof.rate_hz, config.physics_rate_hz);
   log_every_ = every(config.log_rate_hz, config.physics_rate_hz);
+  supervisor_every_ = every(config.flying_detector.rate_hz, config.physics_rate_hz);
 }
 
 Drone::~Drone() { queue_.cancel(next_); }
@@ -63,7 +73,7 @@ ControlState Drone::control_state() const {
   ControlState s;
   const est::NavState& x = estimator_.state();
   s.position_m = x.position.cast<double>();
-  s.velocity_mps = estimator_.ekf().velocity_world().cast<double>();
+  s.velocity_mps = estimator_.velocity_world().cast<double>();
   s.attitude = x.attitude.cast<double>();
   s.body_rates_rad_s = last_gyro_;  // the controller's rate loop runs on the gyro, as on the Crazyflie
   return s;
@@ -97,6 +107,11 @@ void Drone::tick() {
     rpm = controller_.update(control_state(), sp, dt);
   } else {
     controller_.reset();
+  }
+  if (config_.stock_flying_switch && ticks_ % supervisor_every_ == 0) {
+    const bool was = estimator_.flying();
+    estimator_.set_flying(flying_detector_.update(rpm, time_s()));
+    if (rec && (sensors_.flying.empty() || was != estimator_.flying())) sensors_.flying.emplace_back(time_s(), estimator_.flying());
   }
   body_.step(rpm, dt);
   if (uwb_) uwb_->set_position(antenna_position());

@@ -18,6 +18,7 @@
 #include "sim/uwb/uwb_device.hpp"
 #include "sim/vehicle/commander.hpp"
 #include "sim/vehicle/flight_controller.hpp"
+#include "sim/vehicle/flying_detector.hpp"
 #include "sim/vehicle/quadrotor.hpp"
 
 namespace landloc::sim {
@@ -37,6 +38,12 @@ struct DroneConfig {
   FlowSensorParams flow{};
   TofSensorParams tof{};
   est::EstimatorConfig estimator{};
+  // The stock switch of motion model: a supervisor-like detector (motors over idle, 2 s
+  // hysteresis) tells the estimator when it flies (thrust-axis model) and when it stands (full
+  // accelerometer, attitude reversion), as supervisorIsFlying() does on the Crazyflie. Off: the
+  // full-accelerometer model for the whole mission, without reversion (the estimator never flies).
+  bool stock_flying_switch = false;
+  FlyingDetectorParams flying_detector{};
   // How the estimator starts: at the known start position (σ 1 cm), or with unknown x, y (σ below).
   bool known_start = true;
   double unknown_start_xy_std_m = 3.0;
@@ -81,6 +88,8 @@ struct SensorRecord {
     Eigen::Quaterniond attitude;
   };
   std::vector<Pose> pose;  // truth at the log rate, as a mocap system would send it (its origin)
+  // The flying state the estimator was given: the first one, then every change.
+  std::vector<std::pair<double, bool>> flying;
 };
 
 struct RangeSample {
@@ -144,13 +153,14 @@ class Drone final : public swarm::AnchorRangeSink {
   Imu imu_;
   FlowSensor flow_;
   TofSensor tof_;
+  FlyingDetector flying_detector_;
   est::Estimator estimator_;
   swarm::MissionDroneRole role_;
   std::unique_ptr<UwbDevice> uwb_;
   Eigen::Vector3d last_gyro_ = Eigen::Vector3d::Zero();
   SimTime period_ = 0;
   uint64_t ticks_ = 0;
-  uint64_t flow_every_ = 10, tof_every_ = 25, log_every_ = 10;
+  uint64_t flow_every_ = 10, tof_every_ = 25, log_every_ = 10, supervisor_every_ = 10;
   EventId next_ = kNoEvent;
   bool parked_ = false;
   std::vector<DroneSample> log_;

@@ -97,6 +97,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     }
     DroneConfig c;
     c.key = 100u + static_cast<uint32_t>(i);
+    c.stock_flying_switch = cfg.stock_flying_switch;
     const Eigen::Vector3d target(kAdTargets[i].x(), kAdTargets[i].y(), 0.0);
     out.ads[i].target = target;
     // Every drone is put down by hand with a heading error its EKF does not know (own stream, so
@@ -260,6 +261,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     const double phase = 2.0 * std::numbers::pi * j / n;
     DroneConfig c;
     c.key = 200u + static_cast<uint32_t>(j);
+    c.stock_flying_switch = cfg.stock_flying_switch;
     c.start_position = {cfg.circle_radius_m * std::cos(phase), cfg.circle_radius_m * std::sin(phase), 0.0};
     c.known_start = false;
     c.unknown_start_xy_std_m = 2.0;

@@ -56,6 +56,9 @@ struct MissionConfig {
   uint32_t slot_us = 3000;               // paper §IV
   uint16_t asl_measurements_per_pair = 100;  // n_meas, paper §IV-C
   bool record_md_sensors = false;  // keep each MD's sensor streams (for --usd-logs)
+  // Every drone's estimator switches motion model on a supervisor-like flying detector, as the
+  // stock Crazyflie (DroneConfig::stock_flying_switch).
+  bool stock_flying_switch = false;
   FaultConfig faults{};
 };
 

@@ -91,7 +91,7 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
   cfg.estimator.bias.range_prior_m = static_cast<float>(features.range_bias_prior_m);
   cfg.estimator.bias.range_std_m = static_cast<float>(features.range_bias_std_m);
   cfg.estimator.bias.range_random_walk = static_cast<float>(features.range_bias_walk);
-  if (features.full_accel) cfg.estimator.thrust_axis_only = false;
+  if (features.full_accel) cfg.use_full_accelerometer();
   cfg.tof_from_tag = features.tof_from_tag;
   std::string error;
   if (!eval::load_anchors_csv(anchors_path, &cfg.anchors, &error)) return fail(error);
@@ -118,7 +118,9 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
                    {"range_bias_std_m", features.range_bias ? nlohmann::json(features.range_bias_std_m) : nlohmann::json()},
                    {"range_bias_walk_m_per_sqrt_s", features.range_bias ? nlohmann::json(features.range_bias_walk) : nlohmann::json()},
                    {"tof_from_tag", features.tof_from_tag},
-                   {"motion_model", cfg.estimator.thrust_axis_only ? "thrust_axis" : "full_accelerometer"}};
+                   {"motion_model", cfg.flying == eval::ReplayConfig::Flying::Never ? "full_accelerometer"
+                                  : r.flying_from_log                           ? "the log's flying state"
+                                                                                : "thrust_axis"}};
   if (features.accel_bias) {
     j["estimated_bias"]["accel_mps2"] = {r.accel_bias_mps2.x(), r.accel_bias_mps2.y(), r.accel_bias_mps2.z()};
   }

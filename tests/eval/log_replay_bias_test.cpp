@@ -39,7 +39,7 @@ void range_bias(ReplayConfig& c) {
   c.estimator.bias.range_prior_m = kLpsTwrOffsetM;
 }
 void accel_bias(ReplayConfig& c) { c.estimator.bias.accel = true; }
-void full_accel(ReplayConfig& c) { c.estimator.thrust_axis_only = false; }
+void full_accel(ReplayConfig& c) { c.use_full_accelerometer(); }
 void full_accel_with_bias(ReplayConfig& c) {
   full_accel(c);
   accel_bias(c);

@@ -15,12 +15,14 @@
 namespace landloc {
 namespace {
 
-TEST(EvalSimLog, ASimulatedFlightReplaysLikeTheOnlineRun) {
+// Flies a short mission, writes MD 0's uSD log, reads it back and replays it as the drone ran.
+void expect_replay_retraces_the_online_estimate(bool stock_flying_switch) {
   sim::MissionConfig c;
   c.system = sim::System::IdealLanding;
   c.mission_drones = 2;
   c.circle_duration_s = 8.0;
   c.record_md_sensors = true;
+  c.stock_flying_switch = stock_flying_switch;
   const sim::MissionResult m = sim::run_mission(c);
   ASSERT_TRUE(m.error.empty()) << m.error;
   const sim::MdOutcome& md = m.mds[0];
@@ -37,16 +39,32 @@ TEST(EvalSimLog, ASimulatedFlightReplaysLikeTheOnlineRun) {
   EXPECT_NEAR((*log.column("estAcceleration", "acc.z"))[0], 1.0, 0.05);
   EXPECT_NEAR((*log.column("estTOF", "range.zrange"))[0], md.sensors.tof[0].second.distance_m * 1e3, 0.51);
 
-  // Replay with the on-line drone's settings: full-accelerometer model, its range σ, the
-  // anchors as the MD received them, the estimate compared at the pose, the same unknown start.
+  // The flying state: in the log when the drone switched models (first on the ground, then the
+  // take-off, then the landing 2 s after the motors stopped, if the log lasts that long).
+  const io::EventLog* flying = log.find("supervisor");
+  if (stock_flying_switch) {
+    ASSERT_NE(flying, nullptr);
+    const auto& v = *flying->column("sys.isFlying");
+    ASSERT_GE(v.size(), 2u);
+    EXPECT_EQ(v[0], 0.0);
+    EXPECT_EQ(v[1], 1.0);
+  } else {
+    EXPECT_EQ(flying, nullptr);
+  }
+
+  // Replay with the on-line drone's settings: its motion models (from the log's flying state, or
+  // the full-accelerometer model throughout), its range σ, the anchors as the MD received them,
+  // the estimate compared at the pose, the same unknown start.
   eval::ReplayConfig cfg;
   for (const auto& r : md.range_log) cfg.anchors[r.anchor_id] = r.anchor_m.cast<double>();
   cfg.tag_offset_m.setZero();
   cfg.estimator = est::EstimatorConfig{};
+  if (!stock_flying_switch) cfg.use_full_accelerometer();
   cfg.range_std_m = 0.13f;  // sim/drone.hpp
   cfg.initial_xy_std_m = 2.0;
   const eval::ReplayResult r = eval::replay_log(log, cfg);
   ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.flying_from_log, stock_flying_switch);
   // Compare with the on-line estimate at the same instants (both logged at 100 Hz) over the circle.
   std::map<long long, Eigen::Vector3d> online;
   for (const auto& s : md.log) online[std::llround(s.t_s * 1e3)] = s.estimate;
@@ -63,14 +81,19 @@ TEST(EvalSimLog, ASimulatedFlightReplaysLikeTheOnlineRun) {
   }
   ASSERT_GT(n, 300);
   const double rms_difference = std::sqrt(sq / n);
-  RecordProperty("online_vs_replay_rms_m", std::to_string(rms_difference));
-  RecordProperty("replay_rmse_xy_m", std::to_string(r.rmse_xy_m));
+  ::testing::Test::RecordProperty("online_vs_replay_rms_m", std::to_string(rms_difference));
+  ::testing::Test::RecordProperty("replay_rmse_xy_m", std::to_string(r.rmse_xy_m));
   // Float tolerance: the log rounds gyro/accelerometer through deg/s and g in float32 and ToF to
   // whole mm, and it does not carry the on-line zero-velocity updates on the floor; by the circle
   // those traces are gone (measured: 0.04 mm RMS).
   EXPECT_LT(rms_difference, 1e-3);
   EXPECT_LT(r.rmse_xy_m, 0.15);
 }
+
+TEST(EvalSimLog, ASimulatedFlightReplaysLikeTheOnlineRun) { expect_replay_retraces_the_online_estimate(false); }
+
+// With the stock switch of motion model the log carries the flying state and the replay follows it.
+TEST(EvalSimLog, AFlyingSwitchingFlightReplaysLikeTheOnlineRun) { expect_replay_retraces_the_online_estimate(true); }
 
 }  // namespace
 }  // namespace landloc

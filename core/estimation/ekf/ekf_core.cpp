@@ -41,6 +41,7 @@ void EkfT<N>::reset(const Eigen::Vector3f& position, float yaw_rad, const Eigen:
   }
   x_.position = position;
   x_.attitude = Eigen::Quaternionf(Eigen::AngleAxisf(yaw_rad, Eigen::Vector3f::UnitZ()));
+  initial_attitude_ = x_.attitude;
   P_.setZero();
   for (int i = 0; i < 3; ++i) {
     P_(kPx + i, kPx + i) = position_std_m[i] * position_std_m[i];
@@ -60,7 +61,7 @@ void EkfT<N>::enable_extra(int index, float mean, float std, float random_walk_p
 }
 
 template <int N>
-void EkfT<N>::predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only) {
+void EkfT<N>::predict(const ImuAverage& imu, float dt_s, bool flying) {
   if (!(dt_s > 0.0f) || dt_s > 1.0f) return;  // no time passed, or a gap: nothing sane to do
   const Eigen::Matrix3f R = rotation();
   const Eigen::Vector3f& w = imu.gyro_rad_s;
@@ -70,24 +71,34 @@ void EkfT<N>::predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only) 
       if (extra_on_[i]) f[i] -= extra_[i];  // the accelerometer reads specific force + bias
     }
   }
-  if (thrust_axis_only) f.head<2>().setZero();
-  const Eigen::Vector3f g_body = R.transpose() * Eigen::Vector3f(0.0f, 0.0f, -kGravityMps2);
   const Eigen::Vector3f v = x_.velocity;
+  const Eigen::Vector3f drag(motion_.drag_per_s[0], motion_.drag_per_s[1], motion_.drag_per_s[2]);
+  if (flying) {
+    f.head<2>().setZero();  // thrust-axis model
+    // The stock drag term: −b ⊙ (v − ω × c), taken as a specific force along the body axes.
+    const Eigen::Vector3f c(motion_.centre_of_pressure_m[0], motion_.centre_of_pressure_m[1],
+                            motion_.centre_of_pressure_m[2]);
+    f -= drag.cwiseProduct(v - w.cross(c));
+  }
+  const Eigen::Vector3f g_body = R.transpose() * Eigen::Vector3f(0.0f, 0.0f, -kGravityMps2);
 
   // Linearised error dynamics, F = I + A·dt:
   //   ṗ = R v           → ∂/∂v = R,       ∂/∂δ = −R [v]×
-  //   v̇ = f + Rᵀg − ω×v → ∂/∂v = −[ω]×,   ∂/∂δ = [Rᵀg]×
+  //   v̇ = f + Rᵀg − ω×v → ∂/∂v = −[ω]× (− diag(b) flying), ∂/∂δ = [Rᵀg]×
   //   δ̇ = −ω×δ          → ∂/∂δ = −[ω]×
   //   v̇ = … − b_a        → ∂/∂b_a = −I (only the z column in the thrust-axis model)
   Matrix F = Matrix::Identity();
   F.template block<3, 3>(kPx, kVx) = R * dt_s;
   F.template block<3, 3>(kPx, kDx) = -R * skew(v) * dt_s;
   F.template block<3, 3>(kVx, kVx) += -skew(w) * dt_s;
+  if (flying) {
+    for (int i = 0; i < 3; ++i) F(kVx + i, kVx + i) -= drag[i] * dt_s;
+  }
   F.template block<3, 3>(kVx, kDx) = skew(g_body) * dt_s;
   F.template block<3, 3>(kDx, kDx) += -skew(w) * dt_s;
   if constexpr (kExtra >= 3) {
     for (int i = 0; i < 3; ++i) {
-      if (extra_on_[i] && !(thrust_axis_only && i < 2)) F(kVx + i, kBax + i) = -dt_s;
+      if (extra_on_[i] && !(flying && i < 2)) F(kVx + i, kBax + i) = -dt_s;
     }
   }
   if constexpr (N == kStateDim) {
@@ -107,6 +118,13 @@ void EkfT<N>::predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only) 
   x_.position += R * (v * dt_s + 0.5f * a_body * dt_s * dt_s);
   x_.velocity += a_body * dt_s;
   x_.attitude = (x_.attitude * small_rotation(w * dt_s)).normalized();
+  if (!flying && motion_.ground_attitude_reversion > 0.0f) {
+    // Ground model: pull towards the reset attitude (q and −q are one rotation: take the near one).
+    const float r = motion_.ground_attitude_reversion;
+    Eigen::Vector4f q0 = initial_attitude_.coeffs();
+    if (q0.dot(x_.attitude.coeffs()) < 0.0f) q0 = -q0;
+    x_.attitude.coeffs() = ((1.0f - r) * x_.attitude.coeffs() + r * q0).normalized();
+  }
 
   // Process noise: white acceleration noise n (body) over dt moves the velocity by n·dt and the
   // position by R·n·dt²/2, so Q_vv = dt²·Σ, Q_pv = R·dt³/2·Σ, Q_pp = R·dt⁴/4·Σ·Rᵀ (the

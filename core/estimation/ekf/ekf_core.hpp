@@ -18,6 +18,22 @@ struct EkfNoise {
   float max_variance = 100.0f;
 };
 
+// The two motion models of the Crazyflie's kalman_core (predictDt), chosen by the supervisor's
+// "is flying" at every prediction (REFERENCE.md §4):
+// - flying: thrust-axis model: only the body-z specific force is used (rotors push along body z;
+//   the x, y accelerometer reads vibration and drag, useless for the attitude), plus the stock
+//   linear drag on the body velocity, v̇ −= b ⊙ (v − ω × c). On the Crazyflie 2.x b = 0 and c = 0
+//   (platform_defaults.h; only the Flapper sets them), so the term is inert there.
+// - on the ground: every axis of the accelerometer (carried, thrown, falling), and after the
+//   gyro integration the attitude quaternion is pulled towards the one the filter was reset with,
+//   q ← normalise((1 − r)·q + r·q₀), r = 0.001 per prediction (kalman_core's attitudeReversion):
+//   a drone that stands still keeps a level attitude instead of drifting on the gyro bias.
+struct MotionModel {
+  float drag_per_s[3] = {0.0f, 0.0f, 0.0f};  // b, applied as kalman_core applies dragB (per second)
+  float centre_of_pressure_m[3] = {0.0f, 0.0f, 0.0f};  // c, body frame
+  float ground_attitude_reversion = 0.001f;  // r; 0 makes the ground model the pure full-accelerometer one
+};
+
 struct ImuAverage {
   Eigen::Vector3f gyro_rad_s = Eigen::Vector3f::Zero();
   Eigen::Vector3f accel_mps2 = Eigen::Vector3f::Zero();  // specific force, body
@@ -43,16 +59,18 @@ class EkfT {
   using Row = Eigen::Matrix<float, 1, N>;
   static constexpr int kExtra = N - kStateDim;
 
-  explicit EkfT(const EkfNoise& noise = {}) : noise_(noise) { reset({0, 0, 0}, 0.0f, {1, 1, 1}); }
+  explicit EkfT(const EkfNoise& noise = {}, const MotionModel& motion = {}) : noise_(noise), motion_(motion) {
+    reset({0, 0, 0}, 0.0f, {1, 1, 1});
+  }
 
   // Level attitude at `yaw_rad`, at rest, with the given position standard deviations; the
   // attitude starts with σ 0.01 rad roll/pitch and 0.01 rad yaw, velocity with σ 0.01 m/s.
   // Extra states: value 0, variance 0, switched off.
   void reset(const Eigen::Vector3f& position, float yaw_rad, const Eigen::Vector3f& position_std_m);
 
-  // Propagate over dt with the mean IMU of that interval. `thrust_axis_only` is the Crazyflie's
-  // "flying" model (only the body-z specific force is used).
-  void predict(const ImuAverage& imu, float dt_s, bool thrust_axis_only = false);
+  // Propagate over dt with the mean IMU of that interval, with the flying or the ground model
+  // (MotionModel).
+  void predict(const ImuAverage& imu, float dt_s, bool flying = false);
 
   // Gate: reject if innovation² > gate · (H P Hᵀ + R); gate ≤ 0 disables it.
   FuseResult fuse(const ScalarMeasurement& m, float gate, SourceStatus* status, uint32_t now_us);
@@ -64,6 +82,9 @@ class EkfT {
   Eigen::Vector3f velocity_world() const { return x_.attitude * x_.velocity; }
   Eigen::Matrix3f rotation() const { return x_.attitude.toRotationMatrix(); }
   const EkfNoise& noise() const { return noise_; }
+  const MotionModel& motion_model() const { return motion_; }
+  // The attitude the ground model reverts to: the one of the last reset.
+  const Eigen::Quaternionf& initial_attitude() const { return initial_attitude_; }
 
   // Raise the position variance to at least std² on each axis (re-acquisition after a loss).
   void inflate_position(float std_m);
@@ -81,7 +102,9 @@ class EkfT {
   void bound_covariance();
 
   EkfNoise noise_;
+  MotionModel motion_;
   NavState x_;
+  Eigen::Quaternionf initial_attitude_ = Eigen::Quaternionf::Identity();
   Matrix P_;
   // Extra states (unused for N = kStateDim: one dummy element).
   static constexpr int kExtraStorage = kExtra > 0 ? kExtra : 1;

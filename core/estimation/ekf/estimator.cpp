@@ -12,18 +12,17 @@
 namespace landloc::est {
 
 Estimator::Estimator(const EstimatorConfig& config)
-    : config_(config), augmented_(config.bias.accel || config.bias.range), ekf_(config.noise), aug_(config.noise) {
+    : config_(config),
+      augmented_(config.bias.accel || config.bias.range),
+      ekf_(config.noise, config.motion),
+      aug_(config.noise, config.motion) {
   enable_bias_states();
 }
 
 void Estimator::enable_bias_states() {
   const BiasStateConfig& b = config_.bias;
   if (b.accel) {
-    for (int i = 0; i < 3; ++i) {
-      // Thrust-axis model: x, y of the specific force are not used, so neither is their bias.
-      if (config_.thrust_axis_only && i < 2) continue;
-      aug_.enable_extra(kBax + i, 0.0f, b.accel_std_mps2, b.accel_random_walk);
-    }
+    for (int i = 0; i < 3; ++i) aug_.enable_extra(kBax + i, 0.0f, b.accel_std_mps2, b.accel_random_walk);
   }
   if (b.range) {
     for (int k = 0; k < kMaxBiasAnchors; ++k) {
@@ -93,9 +92,9 @@ void Estimator::flush_imu() {
   avg.gyro_rad_s = gyro_sum_ / static_cast<float>(imu_count_);
   avg.accel_mps2 = accel_sum_ / static_cast<float>(imu_count_);
   if (augmented_) {
-    aug_.predict(avg, static_cast<float>(elapsed) * 1e-6f, config_.thrust_axis_only);
+    aug_.predict(avg, static_cast<float>(elapsed) * 1e-6f, flying_);
   } else {
-    ekf_.predict(avg, static_cast<float>(elapsed) * 1e-6f, config_.thrust_axis_only);
+    ekf_.predict(avg, static_cast<float>(elapsed) * 1e-6f, flying_);
   }
   ++predictions_;
   gyro_sum_.setZero();

@@ -17,8 +17,8 @@ inline constexpr int kSourceCount = 5;
 // Optional bias states (ekf_core.hpp, AugmentedEkf), off by default: with both off the stock
 // 9-state filter runs, bit for bit as before. Either one on runs the augmented filter instead.
 struct BiasStateConfig {
-  // Accelerometer bias (body): all three axes with the full-accelerometer model, only z with the
-  // thrust-axis model (x, y of the specific force are not used there, so their bias is not seen).
+  // Accelerometer bias (body): all three axes; while flying only z is seen (the thrust-axis model
+  // does not use x, y of the specific force), x and y only on the ground.
   // b_x, b_y trade against roll/pitch (g·tilt looks like a bias) unless the drone turns.
   // σ 0.2 m/s² ≈ 20 mg, the order of a MEMS accelerometer's offset; the walk lets it follow
   // temperature.
@@ -40,7 +40,9 @@ struct BiasStateConfig {
 struct EstimatorConfig {
   EkfNoise noise{};
   uint32_t predict_period_us = 10000;  // 100 Hz prediction (REFERENCE.md §4)
-  bool thrust_axis_only = false;       // the Crazyflie's "flying" model; full accelerometer when false
+  // The flying / ground motion models (ekf_core.hpp MotionModel): which one runs is set_flying()'s,
+  // as the stock estimator takes supervisorIsFlying() at every prediction.
+  MotionModel motion{};
   // Before fusing a measurement, predict up to the last IMU sample with what has accumulated, so
   // the state is at most one IMU period (1 ms) old instead of up to one prediction period. The
   // Crazyflie does not (false): at 1 m/s a 10 ms-old state is up to 1 cm off.
@@ -69,6 +71,11 @@ class Estimator {
   void reset_known(const Eigen::Vector3f& position, float yaw_rad, float position_std_m = 0.01f);
   // Unknown horizontal position: x, y with a large σ around `guess_xy`, height known.
   void reset_unknown_xy(const Eigen::Vector3f& guess, float yaw_rad, float xy_std_m);
+
+  // Flying (thrust-axis model + drag) or on the ground (full accelerometer, attitude reversion);
+  // the next prediction uses it. A reset keeps it. Starts on the ground, as the stock estimator.
+  void set_flying(bool flying) { flying_ = flying; }
+  bool flying() const { return flying_; }
 
   void add_imu(const ImuSample& imu, uint32_t t_us);
   FuseResult add_range(const RangeMeasurement& m, uint32_t t_us);
@@ -117,6 +124,7 @@ class Estimator {
 
   EstimatorConfig config_;
   bool augmented_ = false;
+  bool flying_ = false;
   Ekf ekf_;
   AugmentedEkf aug_;
   SourceStatus status_[kSourceCount] = {};

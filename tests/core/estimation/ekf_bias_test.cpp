@@ -147,7 +147,7 @@ TEST(EkfBias, InjectedOffsetsAreRecovered) {
   const float range_offset[6] = {-0.25f, -0.30f, -0.15f, -0.40f, -0.20f, -0.35f};
   const Eigen::Vector3f accel_offset(0.15f, -0.10f, 0.20f);
   EstimatorConfig c;
-  c.thrust_axis_only = false;
+  c.motion.ground_attitude_reversion = 0.0f;  // the plain full-accelerometer model (never flying)
   c.bias.accel = true;
   c.bias.range = true;
   c.bias.range_prior_m = -0.26f;  // a calibrated common offset; the per-anchor rest is estimated
