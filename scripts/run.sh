@@ -37,6 +37,8 @@ build/default/bench/landloc_bench_replay --data ../shared/data --out out/bench/r
 build/default/bench/landloc_bench_swarm --out out/bench/results.json
 /usr/bin/python3 tools/plot_scaling.py out/bench/results.json out/bench/scaling.png
 bash ports/cortex-m4/mcu_bench.sh build/default out/bench/results.json
+# What sharding a study buys: 1 000 tiny cells unsharded vs 2 shards through GNU parallel.
+bash bench/sweep_speedup.sh out/bench/results.json
 if [ "$refresh_tracked" = 1 ]; then
   cp out/bench/results.json bench/results.json
   cp out/bench/scaling.png docs/figures/scaling.png

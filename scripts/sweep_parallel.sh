@@ -6,8 +6,9 @@
 #   bash scripts/sweep_parallel.sh GRID OUT SHARDS [-- PARALLEL_ARGS...]
 # Locally, all shards at once on this machine's cores (parallel -j SHARDS). Over ssh (each host has
 # this checkout, built, at the same path; `:` is this machine):
-#   bash scripts/sweep_parallel.sh grid.yaml out/study 8 -- --sshlogin 4/:,4/user@hostB \
+#   bash scripts/sweep_parallel.sh grid.yaml out/study 8 -- -j 4 --sshlogin :,user@hostB \
 #        --workdir "$PWD" --return out/study/shard-{} --cleanup
+# (-j: shards at once per host, the last -j given wins; OUT relative to the checkout).
 # Environment: LANDLOC_BIN (default build/default/apps/landloc/landloc), LANDLOC_SWEEP_JOBS
 # (missions per shard, default 1), LANDLOC_MERGE_ARGS (e.g. --no-figures).
 set -euo pipefail

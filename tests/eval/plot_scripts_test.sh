@@ -1,6 +1,6 @@
 #!/bin/bash
 # SPDX-License-Identifier: MIT
-# tools/plot_results.py, plot_trajectory.py and plot_scaling.py on small synthetic inputs: the PNGs must exist,
+# tools/plot_results.py, plot_trajectory.py, plot_scaling.py and plot_sweep.py on small synthetic inputs: the PNGs must exist,
 # be PNGs and be non-empty; bad inputs must fail with status 2. Exit 77 (skip) without matplotlib.
 # usage: plot_scripts_test.sh SOURCE_DIR WORK_DIR
 set -u
@@ -108,6 +108,26 @@ echo '{"uwb": {}}' >"$work/no_swarm.json"
 expect_input_error "no swarm section" "$py" "$src/tools/plot_scaling.py" "$work/no_swarm.json" "$work/bad/s.png"
 echo '{"swarm": {"realtime_factor": {"paper_swarm": -1}, "md_scaling": [{}]}}' >"$work/bad_swarm.json"
 expect_input_error "negative factor" "$py" "$src/tools/plot_scaling.py" "$work/bad_swarm.json" "$work/bad/s.png"
+# tools/plot_sweep.py on a synthetic merge table: 3 packet-loss values × 2 MD counts × 2 seeds, one
+# metric null in every row (no figure for it), one null in a single row.
+"$py" - "$work/table.json" <<'PY' || fail "could not write table.json"
+import json, sys
+rows = []
+for loss in (0.0, 0.1, 0.3):
+    for n in (4, 8):
+        for seed in (1, 2):
+            rows.append({"id": f"{loss}-{n}-{seed}", "values": {"channel.packet_loss": loss, "mission_drones": n},
+                         "seed": seed, "metrics": {"l_rmse_m": None if (loss, n, seed) == (0.3, 8, 2) else 0.1 + loss / 3 + seed / 100,
+                                                   "landing_error_m": None}, "error": None})
+with open(sys.argv[1], "w") as f:
+    json.dump({"keys": ["channel.packet_loss", "mission_drones"], "values": [["0", "0.1", "0.3"], ["4", "8"]],
+               "metrics": ["l_rmse_m", "landing_error_m"], "rows": rows}, f)
+PY
+"$py" "$src/tools/plot_sweep.py" "$work/table.json" "$work/figures/sweep" || fail "plot_sweep.py exit $?"
+expect_png "$work/figures/sweep/l_rmse_m.png"
+[ -e "$work/figures/sweep/landing_error_m.png" ] && fail "plot_sweep.py drew a metric no cell has"
+echo '{"rows": []}' >"$work/not_table.json"
+expect_input_error "not a merge table" "$py" "$src/tools/plot_sweep.py" "$work/not_table.json" "$work/bad/sweep"
 if [ -e "$work/bad" ]; then fail "a failed run wrote output"; fi
 
 if [ $failures -ne 0 ]; then echo "$failures check(s) failed"; exit 1; fi
