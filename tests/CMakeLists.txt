@@ -37,7 +37,9 @@ target_link_libraries(landloc_tests PRIVATE landloc_experiment landloc_sim landl
 target_compile_definitions(landloc_tests PRIVATE LANDLOC_SHARED_DATA="${LANDLOC_SHARED_DATA}"
                                                  LANDLOC_CLI="$<TARGET_FILE:landloc>")
 add_dependencies(landloc_tests landloc)  # the malformed-scenario table also runs through the CLI
-gtest_discover_tests(landloc_tests DISCOVERY_TIMEOUT 60)
+# NO_PRETTY_VALUES: a parameterised test is named by its name generator (…/07_channel_packet_loss),
+# not by a dump of its parameter's bytes.
+gtest_discover_tests(landloc_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 # core/ must keep building for the drone's MCU (firmware rules checked on the emitted symbols).
 add_test(NAME core_cross_compiles_for_cortex_m4
@@ -49,7 +51,7 @@ include(${PROJECT_SOURCE_DIR}/ports/cortex-m4/mcu_tests.cmake OPTIONAL)
 include(${PROJECT_SOURCE_DIR}/ports/crazyflie/port_tests.cmake OPTIONAL)
 # Figure scripts (tools/), run with Debian's /usr/bin/python3; skipped (77) without matplotlib.
 add_test(NAME plot_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval/plot_scripts_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_scripts)
-set_tests_properties(plot_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(plot_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)  # 75 s alone on the loaded 2-core machine
 
 # The fault scenarios (issue 7): whole missions under packet loss, NLOS, clock offsets, foreign
 # traffic, a late MD and dead ADs; ctest label `fault`.

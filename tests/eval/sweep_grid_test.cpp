@@ -88,6 +88,8 @@ struct BadGrid {
   const char* key;    // must be named
 };
 
+void PrintTo(const BadGrid& c, std::ostream* out) { *out << c.where << ", " << c.key << ", of: " << c.yaml; }
+
 class MalformedGrid : public ::testing::TestWithParam<BadGrid> {};
 
 TEST_P(MalformedGrid, IsRejectedNamingFileLineAndKey) {

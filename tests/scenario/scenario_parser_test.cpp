@@ -53,6 +53,9 @@ struct BadCase {
   int line;         // must be named in the error
 };
 
+// gtest prints a failing case's parameter with this, instead of its bytes.
+void PrintTo(const BadCase& c, std::ostream* out) { *out << c.key << " on line " << c.line << " of: " << c.yaml; }
+
 class MalformedScenario : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(MalformedScenario, IsRejectedNamingTheKeyAndTheLine) {
