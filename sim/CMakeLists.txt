@@ -10,6 +10,7 @@ add_library(landloc_sim STATIC
   uwb/flight_error.cpp
   uwb/energy_meter.cpp
   uwb/medium.cpp
+  uwb/reception_model.cpp
   uwb/sim_radio.cpp
   uwb/foreign_transmitter.cpp
   uwb/uwb_device.cpp

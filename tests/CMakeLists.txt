@@ -18,6 +18,7 @@ add_executable(landloc_tests
   sim/channel_model_test.cpp
   sim/energy_meter_test.cpp
   sim/sim_radio_test.cpp
+  sim/reception_model_test.cpp
   sim/twr_exchange_test.cpp
   sim/messaging_test.cpp
   sim/foreign_traffic_test.cpp

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The air shared by every UWB antenna of a run. A transmission is handed to the channel model once
 // per receiver; what survives arrives at that receiver delayed by its propagation time, as an
-// arrival-start and an arrival-end event. Receivers decide about collisions themselves, since
-// only they know what they were listening to (ns-3's channel/PHY split, STYLE.md).
+// arrival-start and an arrival-end event. Each receiver's ReceptionModel decides about
+// acquisition, collisions and capture, since only it knows what it was listening to (ns-3's
+// channel/PHY split, STYLE.md).
 #pragma once
 
 #include <array>

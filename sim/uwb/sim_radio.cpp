@@ -32,7 +32,8 @@ SimRadio::SimRadio(EventQueue& queue, Medium& medium, const SimRadioConfig& conf
       config_(config),
       clock_(config.crystal_ppm, config.clock_start_ticks),
       rng_(Rng::stream(run_seed, {kRadioStreamKey, config.air_key})),
-      energy_(config.power) {
+      energy_(config.power),
+      reception_(ReceptionConfig{config.acquisition_symbols, config.capture_margin_db, config.phy}) {
   energy_.reset(queue_.now());
   medium_.attach(this);
 }
@@ -167,8 +168,7 @@ uwb::RadioStatus SimRadio::receive(uint16_t timeout_uus, bool delayed, uint64_t 
 void SimRadio::start_rx(uint16_t timeout_uus) {
   rx_on_ = true;
   rx_on_since_ = queue_.now();
-  locked_.reset();
-  locked_collided_ = false;
+  reception_.drop_lock();
   update_power();
   if (timeout_uus > 0) rx_timeout_event_ = queue_.schedule_in(uus(timeout_uus), [this] { on_rx_timeout(); });
 }
@@ -178,13 +178,13 @@ void SimRadio::stop_rx() {
   queue_.cancel(rx_delayed_start_event_);
   rx_timeout_event_ = rx_delayed_start_event_ = kNoEvent;
   rx_on_ = false;
-  locked_.reset();
+  reception_.drop_lock();
   update_power();
 }
 
 void SimRadio::on_rx_timeout() {
   rx_timeout_event_ = kNoEvent;
-  if (!rx_on_ || locked_) return;
+  if (!rx_on_ || reception_.locked()) return;
   rx_on_ = false;
   update_power();
   ++counters_.rx_timeouts;
@@ -220,31 +220,26 @@ void SimRadio::wake() {
 }
 
 void SimRadio::on_arrival_start(const std::shared_ptr<const Arrival>& arrival) {
-  on_antenna_.push_back(arrival);
-  if (locked_) {
-    locked_collided_ = true;  // a second frame overlaps the one being received
-    return;
+  switch (reception_.on_arrival_start(arrival, rx_on_, rx_on_since_)) {
+    case ArrivalStart::Missed:
+      ++counters_.missed;
+      return;
+    case ArrivalStart::Interferer:
+      return;
+    case ArrivalStart::Acquired:
+      queue_.cancel(rx_timeout_event_);  // preamble detected: the frame-wait timeout stops
+      rx_timeout_event_ = kNoEvent;
+      return;
   }
-  const SimTime window = config_.acquisition_symbols * preamble_symbol(config_.phy);
-  if (!rx_on_ || rx_on_since_ > arrival->start + window) {
-    ++counters_.missed;
-    return;
-  }
-  locked_ = arrival;
-  // A frame still on the air here when this one starts spoils it too.
-  locked_collided_ = on_antenna_.size() > 1;
-  queue_.cancel(rx_timeout_event_);  // preamble detected: the frame-wait timeout stops
-  rx_timeout_event_ = kNoEvent;
 }
 
 void SimRadio::on_arrival_end(const std::shared_ptr<const Arrival>& arrival) {
-  on_antenna_.erase(std::remove(on_antenna_.begin(), on_antenna_.end(), arrival), on_antenna_.end());
-  if (locked_ != arrival) return;
-  locked_.reset();
+  const ArrivalEnd outcome = reception_.on_arrival_end(arrival);
+  if (outcome == ArrivalEnd::NotLocked) return;
   rx_on_ = false;  // the DW1000 stops receiving after a frame unless re-enabled
   update_power();
   uwb::RadioEvent ev;
-  if (locked_collided_ || arrival->tx->aborted) {
+  if (outcome != ArrivalEnd::Good) {
     ++counters_.rx_collisions;
     ev.type = uwb::RadioEventType::RxError;
     deliver(ev, queue_.now());

@@ -4,8 +4,8 @@
 // - configured (register) vs true (hardware) TX/RX antenna delays;
 // - frames take their DW1000 airtime; delayed TX on 512-tick steps, late if its preamble would
 //   have had to start in the past (HPDWARN);
-// - half duplex; RX with timeout; a frame is received only if the receiver was on early in its
-//   preamble and nothing else overlapped it at this antenna (a collision loses both);
+// - half duplex; RX with timeout; which frames are received, and which are lost to a collision,
+//   its ReceptionModel decides (sim/uwb/reception_model.hpp);
 // - events reach the software after a processing latency (interrupt → handler), so a reply
 //   scheduled too soon is late, as on hardware;
 // - time per state is metered for the energy figures.
@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -25,6 +26,7 @@
 #include "sim/uwb/dw1000_timing.hpp"
 #include "sim/uwb/energy_meter.hpp"
 #include "sim/uwb/medium.hpp"
+#include "sim/uwb/reception_model.hpp"
 
 namespace landloc::sim {
 
@@ -46,6 +48,8 @@ struct SimRadioConfig {
   // The receiver must be on before this many preamble symbols have passed to acquire a frame
   // (half of the 128-symbol preamble; PAC 8).
   uint16_t acquisition_symbols = 64;
+  // Preamble capture margin of the reception model (reception_model.hpp); infinity: none.
+  double capture_margin_db = std::numeric_limits<double>::infinity();
   // σ of the carrier-integrator clock-offset estimate. Assumed; the DW1000 reports it to a
   // fraction of a ppm.
   double clock_offset_estimate_sigma_ppm = 0.05;
@@ -129,9 +133,7 @@ class SimRadio final : public uwb::Radio, public AirReceiver {
   SimTime rx_on_since_ = 0;
   EventId rx_timeout_event_ = kNoEvent;
   EventId rx_delayed_start_event_ = kNoEvent;
-  std::shared_ptr<const Arrival> locked_;
-  bool locked_collided_ = false;
-  std::vector<std::shared_ptr<const Arrival>> on_antenna_;  // arrivals in progress here
+  ReceptionModel reception_;
 
   bool sleeping_ = false;
   SimTime awake_at_ = 0;
