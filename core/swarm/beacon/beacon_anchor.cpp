@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: MIT
+#include "core/swarm/beacon/beacon_anchor.hpp"
+
+#include "core/swarm/role_clock.hpp"
+#include "core/uwb/device_time.hpp"
+#include "core/uwb/frame.hpp"
+
+namespace landloc::swarm {
+namespace {
+constexpr uint8_t kNone = 0xFF;
+// A delayed TX whose TxDone has not come this long after its RMARKER is abandoned (a bound on
+// every wait: the radio cannot leave the role stuck).
+constexpr uint64_t kTxWatchdogUs = 2000;
+}  // namespace
+
+BeaconAnchorRole::BeaconAnchorRole(const BeaconAnchorConfig& config)
+    : config_(config), ranger_(BeaconRangerConfig{static_cast<uint8_t>(config.first_ad_id + config.index)}) {}
+
+void BeaconAnchorRole::set_position(const float position_m[3]) { position_to_mm(position_m, position_mm_); }
+
+bool BeaconAnchorRole::listen(uwb::Radio& radio) {
+  if (phase_ == Phase::Asleep) {
+    radio.wake();
+    phase_ = Phase::Waking;
+  }
+  if (!rx_on_) rx_on_ = radio.receive(0) == uwb::RadioStatus::Ok;  // Busy while still waking up
+  if (rx_on_) phase_ = Phase::Listening;
+  return rx_on_;
+}
+
+uwb::TimeoutUs BeaconAnchorRole::manage_receiver(uwb::Radio& radio, uwb::TimeoutUs next) {
+  if (!running_ || tx_programmed_) return next;  // a programmed TX holds the transceiver
+  const auto earlier = [next](uwb::TimeoutUs t) { return t < next ? t : next; };
+  if (!config_.duty_cycled || !ever_sent_) return listen(radio) ? next : earlier(config_.wake_up_us);
+  const BeaconSchedule& s = config_.schedule;
+  const uint64_t now = radio.device_time_ticks();
+  const int64_t cycle = static_cast<int64_t>(us_to_ticks(s.cycle_us));
+  const int64_t burst = static_cast<int64_t>(us_to_ticks(uint64_t{s.anchors} * s.slot_us));
+  const int64_t guard = static_cast<int64_t>(us_to_ticks(config_.guard_us));
+  const int64_t wake = static_cast<int64_t>(us_to_ticks(config_.wake_up_us));
+  // The burst of our next beacon, and the end of the burst before it (that of our last beacon,
+  // whose higher slots may still be to come).
+  const uint64_t next_burst = uwb::add40(planned_ticks_, -static_cast<int64_t>(us_to_ticks(s.slot_offset_us(config_.index))));
+  const uint64_t last_burst_end = uwb::add40(next_burst, burst - cycle);
+  const uint64_t listen_from = uwb::add40(next_burst, -guard);
+  const uint64_t wake_at = uwb::add40(listen_from, -wake);
+  uint64_t until = 0;
+  if (uwb::diff40(last_burst_end, now) > 0 || uwb::diff40(now, listen_from) >= -kDueTicks) {
+    if (!listen(radio)) return earlier(config_.wake_up_us);
+    until = uwb::diff40(last_burst_end, now) > 0 ? last_burst_end : uwb::add40(next_burst, burst);
+  } else if (uwb::diff40(now, wake_at) >= -kDueTicks) {
+    if (phase_ == Phase::Asleep) {
+      radio.wake();
+    } else if (phase_ == Phase::Listening) {
+      radio.idle();
+    }
+    rx_on_ = false;
+    phase_ = Phase::Waking;
+    until = listen_from;
+  } else {
+    if (phase_ != Phase::Asleep) {
+      radio.sleep();
+      rx_on_ = false;
+      phase_ = Phase::Asleep;
+    }
+    until = wake_at;
+  }
+  return earlier(timeout_until(until, now));
+}
+
+uwb::TimeoutUs BeaconAnchorRole::start(uwb::Radio& radio) {
+  if (!config_.schedule.valid() || config_.index >= config_.schedule.anchors) return uwb::kNoTimeout;
+  running_ = true;
+  ever_sent_ = tx_programmed_ = false;
+  rx_on_ = false;
+  phase_ = Phase::Listening;
+  timing_index_ = kNone;
+  const uint64_t now = radio.device_time_ticks();
+  // Listen one whole cycle before claiming a slot of our own.
+  planned_ticks_ = uwb::add40(now, static_cast<int64_t>(us_to_ticks(uint64_t{config_.schedule.cycle_us} +
+                                                                     config_.schedule.slot_offset_us(config_.index))));
+  return manage_receiver(radio, act(radio));
+}
+
+void BeaconAnchorRole::stop(uwb::Radio& radio) {
+  running_ = false;
+  tx_programmed_ = rx_on_ = false;
+  radio.idle();
+}
+
+void BeaconAnchorRole::plan_from(uint8_t j, uint64_t rx_ticks, uint64_t now) {
+  const BeaconSchedule& s = config_.schedule;
+  // AD_j's RMARKER left at rx_ticks (the ToF, ≪ a slot, is ignored): the cycle began j slots before.
+  const int64_t offset_us = static_cast<int64_t>(s.slot_offset_us(config_.index)) - static_cast<int64_t>(s.slot_offset_us(j));
+  uint64_t t = uwb::add40(rx_ticks, offset_us >= 0 ? static_cast<int64_t>(us_to_ticks(static_cast<uint64_t>(offset_us)))
+                                                   : -static_cast<int64_t>(us_to_ticks(static_cast<uint64_t>(-offset_us))));
+  const int64_t lead = static_cast<int64_t>(us_to_ticks(s.program_lead_us));
+  while (uwb::diff40(t, now) < lead) t = uwb::add40(t, static_cast<int64_t>(us_to_ticks(s.cycle_us)));
+  planned_ticks_ = t;
+  timing_index_ = j;
+}
+
+void BeaconAnchorRole::on_frame(uwb::Radio& radio, const uwb::RadioEvent& event) {
+  Beacon beacon;
+  uint8_t src = 0;
+  const bool ok = decode_beacon(event.data, event.frame_length, &src, &beacon) == BeaconDecodeStatus::Ok;
+  const int j = ok ? static_cast<int>(src) - config_.first_ad_id : -1;
+  if (j < 0 || j >= config_.schedule.anchors || j == config_.index) {
+    ++counters_.frames_ignored;
+    return;
+  }
+  BeaconRange range;
+  if (ranger_.on_beacon(src, beacon, event.timestamp_ticks, &range) && observer_ != nullptr) {
+    observer_->on_beacon_range(range);
+  }
+  const auto jj = static_cast<uint8_t>(j);
+  // Before our first beacon any AD's slot tells us ours; afterwards only a lower AD re-times us,
+  // and the lowest heard since our last beacon wins.
+  const bool takes = !ever_sent_ ? (timing_index_ == kNone || jj < timing_index_)
+                                 : (jj < config_.index && (timing_index_ == kNone || jj <= timing_index_));
+  if (takes) plan_from(jj, event.timestamp_ticks, radio.device_time_ticks());
+}
+
+uwb::TimeoutUs BeaconAnchorRole::on_event(uwb::Radio& radio, const uwb::RadioEvent& event) {
+  if (!running_) return uwb::kNoTimeout;
+  // After a TX or a reception the DW1000's receiver is off; a software timeout leaves it as it was.
+  if (event.type != uwb::RadioEventType::SoftwareTimeout) rx_on_ = false;
+  switch (event.type) {
+    case uwb::RadioEventType::TxDone:
+      tx_programmed_ = false;
+      ever_sent_ = true;
+      ++counters_.beacons_sent;
+      timing_index_ = kNone;
+      // Keep our own cycle unless a lower AD re-times the next beacon.
+      planned_ticks_ = uwb::add40(planned_ticks_, static_cast<int64_t>(us_to_ticks(config_.schedule.cycle_us)));
+      break;
+    case uwb::RadioEventType::RxGood:
+      on_frame(radio, event);
+      break;
+    case uwb::RadioEventType::RxTimeout:
+    case uwb::RadioEventType::RxError:
+    case uwb::RadioEventType::SoftwareTimeout:
+      break;
+  }
+  return manage_receiver(radio, act(radio));
+}
+
+uwb::TimeoutUs BeaconAnchorRole::act(uwb::Radio& radio) {
+  if (!running_) return uwb::kNoTimeout;
+  const BeaconSchedule& s = config_.schedule;
+  const uint64_t now = radio.device_time_ticks();
+  const int64_t lead = static_cast<int64_t>(us_to_ticks(s.program_lead_us));
+  const int64_t cycle = static_cast<int64_t>(us_to_ticks(s.cycle_us));
+  if (tx_programmed_) {
+    // Waiting for TxDone; past the watchdog the TX is abandoned and the slot counted as missed.
+    if (uwb::diff40(now, planned_ticks_) < static_cast<int64_t>(us_to_ticks(kTxWatchdogUs))) {
+      return timeout_until(uwb::add40(planned_ticks_, static_cast<int64_t>(us_to_ticks(kTxWatchdogUs))), now);
+    }
+    radio.idle();
+    tx_programmed_ = rx_on_ = false;
+    ++counters_.slots_missed;
+    planned_ticks_ = uwb::add40(planned_ticks_, cycle);
+  }
+  // A slot that came too close (a late event) is skipped rather than sent late.
+  const int64_t min_ahead = static_cast<int64_t>(us_to_ticks(150));
+  while (uwb::diff40(planned_ticks_, now) < min_ahead) {
+    ++counters_.slots_missed;
+    planned_ticks_ = uwb::add40(planned_ticks_, cycle);
+  }
+  if (uwb::diff40(planned_ticks_, now) > lead + kDueTicks) return timeout_until(uwb::add40(planned_ticks_, -lead), now);
+
+  if (timing_index_ == kNone) {
+    ++counters_.self_timed;
+  } else {
+    ++counters_.timed_by_lower;
+  }
+  Beacon beacon;
+  for (int k = 0; k < 3; ++k) beacon.position_mm[k] = position_mm_[k];
+  ranger_.prepare(seq_, uwb::predicted_tx_timestamp(planned_ticks_, radio.tx_antenna_delay_ticks()), &beacon);
+  uint8_t bytes[uwb::kMaxFrameLength];
+  const size_t length = encode_beacon(beacon, id(), bytes, sizeof bytes);
+  uwb::TxRequest tx;
+  tx.data = bytes;
+  tx.length = static_cast<uint16_t>(length);
+  tx.delayed = true;
+  tx.tx_time_ticks = planned_ticks_;
+  if (length == 0 || radio.transmit(tx) != uwb::RadioStatus::Ok) {
+    ranger_.forget_sent(seq_);
+    ++counters_.tx_refused;
+    planned_ticks_ = uwb::add40(planned_ticks_, cycle);
+    rx_on_ = false;  // a refused TX has turned the receiver off
+    return timeout_until(uwb::add40(planned_ticks_, -lead), now);
+  }
+  ++seq_;
+  tx_programmed_ = true;
+  rx_on_ = false;
+  return timeout_until(uwb::add40(planned_ticks_, static_cast<int64_t>(us_to_ticks(kTxWatchdogUs))), now);
+}
+
+}  // namespace landloc::swarm

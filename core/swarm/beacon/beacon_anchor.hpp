@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// A landed anchor-drone in beacon mode (issue 14, item 1): once per cycle, in its slot, it
+// broadcasts a beacon (beacon_frame.hpp); from the beacons it hears it ranges with every other
+// AD (beacon_ranging.hpp) and mission-drones that only listen form TDoAs (beacon_tdoa.hpp).
+// Timing: the lowest-index AD heard since an AD's last beacon times its next one (RMARKER at
+// that beacon's RX time + (i − j)·slot); an AD that heard none keeps its own cycle. So AD0 keeps
+// the schedule; when it dies AD1 does, the others follow AD1, and AD0's slot stays empty — a dead
+// AD leaves a gap, not a collapse. An AD that has not beaconed yet listens one cycle first and
+// takes its slot from any AD it hears, so ADs that land at different times fall into one schedule.
+// Once in step its receiver is on only during each cycle's burst of beacons (see the config).
+#pragma once
+
+#include <cstdint>
+
+#include "core/swarm/beacon/beacon_frame.hpp"
+#include "core/swarm/beacon/beacon_ranging.hpp"
+#include "core/swarm/beacon/beacon_schedule.hpp"
+#include "core/uwb/node.hpp"
+#include "core/uwb/radio.hpp"
+
+namespace landloc::swarm {
+
+class BeaconRangeObserver {
+ public:
+  virtual void on_beacon_range(const BeaconRange& range) = 0;
+
+ protected:
+  ~BeaconRangeObserver() = default;
+};
+
+struct BeaconAnchorConfig {
+  uint8_t index = 0;        // i: slot i of the cycle
+  uint8_t first_ad_id = 0;  // UWB id of AD_i = first_ad_id + i
+  BeaconSchedule schedule{};
+  // Power (issue 14, item 5): once in step, the receiver is on only during the cycle's burst of
+  // beacons (from guard_us before slot 0 to the end of the last slot) and the radio sleeps in
+  // between, woken wake_up_us early (REFERENCE.md §3: ≈ 0.5 ms from sleep).
+  bool duty_cycled = true;
+  uint32_t guard_us = 300;
+  uint32_t wake_up_us = 600;
+};
+
+struct BeaconAnchorCounters {
+  uint32_t beacons_sent = 0;
+  uint32_t slots_missed = 0;    // the slot came too close to program the TX: skipped
+  uint32_t tx_refused = 0;      // the radio refused the delayed TX (late, busy)
+  uint32_t timed_by_lower = 0;  // cycles timed from a lower AD's beacon
+  uint32_t self_timed = 0;      // cycles timed from our own previous beacon
+  uint32_t frames_ignored = 0;  // foreign, malformed, or not from an AD of this schedule
+};
+
+class BeaconAnchorRole final : public uwb::EventHandler {
+ public:
+  explicit BeaconAnchorRole(const BeaconAnchorConfig& config);
+
+  void set_position(const float position_m[3]);
+  void set_observer(BeaconRangeObserver* observer) { observer_ = observer; }
+
+  // Start beaconing (after landing); returns the timeout to arm.
+  uwb::TimeoutUs start(uwb::Radio& radio);
+  void stop(uwb::Radio& radio);
+  bool running() const { return running_; }
+
+  uwb::TimeoutUs on_event(uwb::Radio& radio, const uwb::RadioEvent& event) override;
+
+  const BeaconAnchorCounters& counters() const { return counters_; }
+  const BeaconRangerCounters& ranger_counters() const { return ranger_.counters(); }
+  const BeaconAnchorConfig& config() const { return config_; }
+  uint8_t id() const { return static_cast<uint8_t>(config_.first_ad_id + config_.index); }
+
+ private:
+  void on_frame(uwb::Radio& radio, const uwb::RadioEvent& event);
+  void plan_from(uint8_t j, uint64_t rx_ticks, uint64_t now);
+  uwb::TimeoutUs act(uwb::Radio& radio);
+  uwb::TimeoutUs manage_receiver(uwb::Radio& radio, uwb::TimeoutUs next);
+  bool listen(uwb::Radio& radio);
+
+  BeaconAnchorConfig config_;
+  BeaconRanger ranger_;
+  BeaconRangeObserver* observer_ = nullptr;
+  int16_t position_mm_[3] = {0, 0, 0};
+  bool running_ = false;
+  bool ever_sent_ = false;
+  bool tx_programmed_ = false;
+  enum class Phase : uint8_t { Listening, Asleep, Waking };
+  Phase phase_ = Phase::Listening;
+  bool rx_on_ = false;
+  uint8_t seq_ = 0;
+  uint64_t planned_ticks_ = 0;      // RMARKER of the next beacon, own device time
+  uint8_t timing_index_ = 0xFF;     // lowest AD index heard since our last beacon (0xFF: none)
+  BeaconAnchorCounters counters_{};
+};
+
+}  // namespace landloc::swarm
