@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+#include "core/swarm/beacon/beacon_listener.hpp"
+
+#include "core/swarm/beacon/beacon_frame.hpp"
+#include "core/swarm/role_clock.hpp"
+#include "core/uwb/device_time.hpp"
+
+namespace landloc::swarm {
+
+uwb::TimeoutUs BeaconListenerRole::start(uwb::Radio& radio) {
+  running_ = true;
+  synced_ = false;
+  phase_ = Phase::Listening;
+  rx_on_ = false;
+  return schedule_radio(radio);
+}
+
+void BeaconListenerRole::stop(uwb::Radio& radio) {
+  running_ = false;
+  rx_on_ = false;
+  radio.idle();
+}
+
+void BeaconListenerRole::on_frame(const uwb::RadioEvent& event) {
+  ++counters_.frames;
+  Beacon beacon;
+  uint8_t src = 0;
+  if (decode_beacon(event.data, event.frame_length, &src, &beacon) != BeaconDecodeStatus::Ok) {
+    ++counters_.frames_ignored;
+    return;
+  }
+  est::TdoaMeasurement m;
+  if (tdoa_.on_beacon(src, beacon, event.timestamp_ticks, &m) && sink_ != nullptr) sink_->on_tdoa(m, event.timestamp_ticks);
+  const int j = static_cast<int>(src) - config_.tdoa.first_ad_id;
+  if (j < 0 || j >= config_.tdoa.anchors) return;
+  // AD_j's RMARKER came j slots after the burst's start (ToF ≪ a slot).
+  burst_start_ = uwb::add40(event.timestamp_ticks, -static_cast<int64_t>(us_to_ticks(config_.schedule.slot_offset_us(static_cast<uint8_t>(j)))));
+  synced_ = true;
+  heard_this_burst_ = true;
+  silent_cycles_ = 0;
+}
+
+bool BeaconListenerRole::listen(uwb::Radio& radio) {
+  if (phase_ == Phase::Asleep) {
+    radio.wake();
+    phase_ = Phase::Waking;
+  }
+  if (!rx_on_) rx_on_ = radio.receive(0) == uwb::RadioStatus::Ok;  // Busy while still waking up
+  if (rx_on_) phase_ = Phase::Listening;
+  return rx_on_;
+}
+
+uwb::TimeoutUs BeaconListenerRole::schedule_radio(uwb::Radio& radio) {
+  if (!config_.duty_cycled || !synced_) return listen(radio) ? uwb::kNoTimeout : config_.wake_up_us;
+  const BeaconSchedule& s = config_.schedule;
+  const uint64_t now = radio.device_time_ticks();
+  const int64_t cycle = static_cast<int64_t>(us_to_ticks(s.cycle_us));
+  // The burst ends with its last slot; the whole slot is kept for the frame's tail and latency.
+  const int64_t burst = static_cast<int64_t>(us_to_ticks(uint64_t{config_.tdoa.anchors} * s.slot_us));
+  const int64_t guard = static_cast<int64_t>(us_to_ticks(config_.guard_us));
+  const int64_t wake = static_cast<int64_t>(us_to_ticks(config_.wake_up_us));
+  // On to the burst still to come (or in progress); a burst with nothing heard counts as silent.
+  while (uwb::diff40(now, uwb::add40(burst_start_, burst)) >= 0) {
+    burst_start_ = uwb::add40(burst_start_, cycle);
+    if (!heard_this_burst_ && ++silent_cycles_ >= config_.resync_after_cycles) {
+      synced_ = false;
+      ++counters_.resyncs;
+      return schedule_radio(radio);
+    }
+    heard_this_burst_ = false;
+  }
+  const uint64_t listen_from = uwb::add40(burst_start_, -guard);
+  const uint64_t listen_to = uwb::add40(burst_start_, burst);
+  if (uwb::diff40(now, listen_from) >= -kDueTicks) {
+    if (!listen(radio)) return config_.wake_up_us;
+    return timeout_until(listen_to, now);
+  }
+  const uint64_t wake_at = uwb::add40(listen_from, -wake);
+  if (uwb::diff40(now, wake_at) >= -kDueTicks) {
+    if (phase_ == Phase::Asleep) {
+      radio.wake();
+    } else if (phase_ == Phase::Listening) {
+      radio.idle();
+    }
+    rx_on_ = false;
+    phase_ = Phase::Waking;
+    return timeout_until(listen_from, now);
+  }
+  if (phase_ != Phase::Asleep) {
+    radio.sleep();
+    rx_on_ = false;
+    phase_ = Phase::Asleep;
+    ++counters_.bursts_slept;
+  }
+  return timeout_until(wake_at, now);
+}
+
+uwb::TimeoutUs BeaconListenerRole::on_event(uwb::Radio& radio, const uwb::RadioEvent& event) {
+  if (!running_) return uwb::kNoTimeout;
+  switch (event.type) {
+    case uwb::RadioEventType::RxGood:
+      rx_on_ = false;  // the receiver stops after every frame
+      on_frame(event);
+      break;
+    case uwb::RadioEventType::RxError:
+      rx_on_ = false;
+      ++counters_.rx_errors;
+      break;
+    case uwb::RadioEventType::RxTimeout:
+    case uwb::RadioEventType::TxDone:
+      rx_on_ = false;
+      break;
+    case uwb::RadioEventType::SoftwareTimeout:
+      break;
+  }
+  return schedule_radio(radio);
+}
+
+}  // namespace landloc::swarm

@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: MIT
+// Landed ADs beaconing on the simulated air (core/swarm/beacon/ on sim/uwb/): ranges between all
+// pairs, the schedule AD0 keeps, a dead AD's gap, and mission-drones that only listen.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "core/swarm/beacon/beacon_anchor.hpp"
+#include "core/swarm/beacon/beacon_listener.hpp"
+#include "sim/uwb/uwb_testbed.hpp"
+
+namespace landloc::sim {
+namespace {
+
+using swarm::BeaconAnchorConfig;
+using swarm::BeaconAnchorRole;
+using swarm::BeaconListenerRole;
+using swarm::BeaconRange;
+
+struct RangeLog final : swarm::BeaconRangeObserver {
+  std::vector<BeaconRange> ranges;
+  void on_beacon_range(const BeaconRange& r) override { ranges.push_back(r); }
+};
+
+struct TdoaLog final : swarm::TdoaSink {
+  std::vector<est::TdoaMeasurement> tdoas;
+  void on_tdoa(const est::TdoaMeasurement& m, uint64_t) override { tdoas.push_back(m); }
+};
+
+// Records every TX timestamp of one radio: the anchors' schedule as the air sees it.
+struct TxLog final : uwb::EventHandler {
+  uwb::EventHandler* inner = nullptr;
+  const EventQueue* queue = nullptr;
+  std::vector<uint64_t> tx;
+  std::vector<double> seen_s;  // when the software saw each TxDone (true time)
+  uwb::TimeoutUs on_event(uwb::Radio& radio, const uwb::RadioEvent& e) override {
+    if (e.type == uwb::RadioEventType::TxDone) {
+      tx.push_back(e.timestamp_ticks);
+      seen_s.push_back(to_seconds(queue->now()));
+    }
+    return inner->on_event(radio, e);
+  }
+};
+
+const std::vector<Eigen::Vector3d> kAdPositions = {{-2, 2, 0.03}, {2, -2, 0.03}, {2, 2, 0.03}, {-2, -2, 0.03}};
+const double kPpm[4] = {20.0, -20.0, 11.0, -6.0};
+
+struct Net {
+  explicit Net(const ChannelParams& channel, int mds = 0, uint64_t seed = 1) : bed(channel, seed) {
+    for (uint8_t i = 0; i < 4; ++i) {
+      UwbDevice& d = bed.add(i, kAdPositions[i], kPpm[i]);
+      BeaconAnchorConfig c;
+      c.index = i;
+      roles.push_back(std::make_unique<BeaconAnchorRole>(c));
+      logs.push_back(std::make_unique<RangeLog>());
+      tx.push_back(std::make_unique<TxLog>());
+      const float p[3] = {static_cast<float>(kAdPositions[i].x()), static_cast<float>(kAdPositions[i].y()), 0.03f};
+      roles.back()->set_position(p);
+      roles.back()->set_observer(logs.back().get());
+      tx.back()->inner = roles.back().get();
+      tx.back()->queue = &bed.queue();
+      d.set_handler(tx.back().get());
+      ads.push_back(&d);
+    }
+    for (int j = 0; j < mds; ++j) {
+      const Eigen::Vector3d p(-1.5 + 3.0 * (j % 11) / 10.0, -1.5 + 3.0 * ((j / 11) % 11) / 10.0, 0.8);
+      UwbDevice& d = bed.add(static_cast<uint8_t>(10 + j), p, (j % 2 ? 15.0 : -15.0));
+      listeners.push_back(std::make_unique<BeaconListenerRole>(swarm::BeaconTdoaConfig{}));
+      tdoa.push_back(std::make_unique<TdoaLog>());
+      listeners.back()->set_sink(tdoa.back().get());
+      d.set_handler(listeners.back().get());
+      d.arm_timeout(listeners.back()->start(d.radio()));
+      md_pos.push_back(p);
+      md_devs.push_back(&d);
+    }
+  }
+  // ADs land (start) at staggered times, AD0 last, as they would.
+  void start(double stagger_s = 3e-3) {
+    for (int i = 3; i >= 0; --i) {
+      ads[i]->arm_timeout(roles[i]->start(ads[i]->radio()));
+      bed.run_for(stagger_s);
+    }
+  }
+  UwbTestbed bed;
+  std::vector<UwbDevice*> ads;
+  std::vector<std::unique_ptr<BeaconAnchorRole>> roles;
+  std::vector<std::unique_ptr<RangeLog>> logs;
+  std::vector<std::unique_ptr<TxLog>> tx;
+  std::vector<std::unique_ptr<BeaconListenerRole>> listeners;
+  std::vector<std::unique_ptr<TdoaLog>> tdoa;
+  std::vector<Eigen::Vector3d> md_pos;
+  std::vector<UwbDevice*> md_devs;
+};
+
+TEST(BeaconNetwork, EveryAdRangesWithEveryOtherAtTheTrueDistance) {
+  Net net(ideal_channel());
+  net.start();
+  net.bed.run_for(1.0);
+  for (int i = 0; i < 4; ++i) {
+    const auto& c = net.roles[i]->counters();
+    EXPECT_GE(c.beacons_sent, 95u) << "AD" << i;  // 100 Hz once in step
+    EXPECT_EQ(c.tx_refused, 0u);
+    int per_peer[4] = {};
+    for (const BeaconRange& r : net.logs[i]->ranges) {
+      ++per_peer[r.peer_id];
+      // Ideal channel: only tick rounding, antenna-delay-free timestamps and ±20 ppm remain.
+      EXPECT_NEAR(r.distance_m, (kAdPositions[i] - kAdPositions[r.peer_id]).norm(), 0.02) << i << "-" << int(r.peer_id);
+    }
+    for (int j = 0; j < 4; ++j) {
+      if (j != i) EXPECT_GE(per_peer[j], 90) << "AD" << i << " with AD" << j;
+    }
+  }
+  // The radios saw no collision: the slots hold.
+  for (const UwbDevice* d : net.ads) EXPECT_EQ(const_cast<UwbDevice*>(d)->radio().counters().rx_collisions, 0u);
+  // In step, an AD's receiver is on for the burst only (≈ 2.3 of every 10 ms): far below RX's 357 mW.
+  for (int i = 0; i < 4; ++i) {
+    const double w = net.ads[i]->radio().energy().average_power_w(net.bed.queue().now());
+    EXPECT_LT(w, 0.15) << "AD" << i;
+    EXPECT_GT(w, 0.05) << "AD" << i;
+  }
+}
+
+TEST(BeaconNetwork, SlotsFollowAd0AndADeadAdLeavesAGap) {
+  Net net(ideal_channel());
+  net.start();
+  net.bed.run_for(0.5);
+  // In step: AD_i's beacon i·0.5 ms after AD0's (seen through 50–150 µs of software latency).
+  const double t0 = net.tx[0]->seen_s[net.tx[0]->seen_s.size() - 2];
+  for (int i = 1; i < 4; ++i) {
+    double best = 1.0;
+    for (double t : net.tx[i]->seen_s) best = std::min(best, std::abs(t - t0 - i * 0.5e-3));
+    EXPECT_LT(best, 0.11e-3) << "AD" << i;
+  }
+  const auto& c1 = net.roles[1]->counters();
+  EXPECT_GT(c1.timed_by_lower, 40u);
+  // AD2 dies: the others carry on, ranging with each other.
+  net.ads[2]->fail();
+  const size_t r1 = net.logs[1]->ranges.size(), r3 = net.logs[3]->ranges.size();
+  net.bed.run_for(0.5);
+  EXPECT_GE(net.logs[1]->ranges.size() - r1, 2u * 45u);  // with AD0 and AD3
+  EXPECT_GE(net.logs[3]->ranges.size() - r3, 2u * 45u);
+  // AD0 dies too: AD1 keeps the schedule, AD3 follows it.
+  net.ads[0]->fail();
+  net.bed.run_for(0.1);
+  const uint32_t self1 = net.roles[1]->counters().self_timed;
+  const size_t r3b = net.logs[3]->ranges.size();
+  net.bed.run_for(0.5);
+  EXPECT_GE(net.roles[1]->counters().self_timed - self1, 45u);
+  EXPECT_GE(net.logs[3]->ranges.size() - r3b, 45u);  // AD3 still ranges with AD1
+  for (const BeaconRange& r : net.logs[3]->ranges) EXPECT_NEAR(r.distance_m, (kAdPositions[3] - kAdPositions[r.peer_id]).norm(), 0.02);
+  for (const UwbDevice* d : {net.ads[1], net.ads[3]}) EXPECT_EQ(const_cast<UwbDevice*>(d)->radio().counters().rx_collisions, 0u);
+}
+
+TEST(BeaconNetwork, WithTheDefaultChannelRangesAreWithinDsTwrNoise) {
+  Net net(ChannelParams{});  // LOS noise, per-link bias, NLOS outliers, 1 % loss
+  net.start();
+  net.bed.run_for(1.0);
+  for (int i = 0; i < 4; ++i) {
+    std::vector<double> e;
+    for (const BeaconRange& r : net.logs[i]->ranges) e.push_back(r.distance_m - (kAdPositions[i] - kAdPositions[r.peer_id]).norm());
+    ASSERT_GT(e.size(), 250u);
+    std::sort(e.begin(), e.end());
+    // Median within the link bias and NLOS spread of the channel; the bulk within a few σ.
+    EXPECT_LT(std::abs(e[e.size() / 2]), 0.3) << "AD" << i;
+    EXPECT_LT(e[e.size() * 9 / 10] - e[e.size() / 10], 0.6) << "AD" << i;
+  }
+}
+
+TEST(BeaconNetwork, OneAndOneHundredTwentyEightListeningMdsSeeTheSameAnchorSchedule) {
+  Net one(ideal_channel(), 1), many(ideal_channel(), 128);
+  one.start();
+  many.start();
+  one.bed.run_for(0.3);
+  many.bed.run_for(0.3);
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_GE(one.tx[i]->tx.size(), 25u);
+    EXPECT_EQ(one.tx[i]->tx, many.tx[i]->tx) << "AD" << i;  // byte for byte: MDs never transmit
+  }
+  // A listener sleeps between bursts: about a fifth of RX power (it listened the whole first cycle).
+  const double md_w = one.md_devs[0]->radio().energy().average_power_w(one.bed.queue().now());
+  EXPECT_LT(md_w, 0.12);
+  EXPECT_GT(one.listeners[0]->counters().bursts_slept, 20u);
+  // Every listener forms TDoAs at the same rate: one per beacon once the clock ratios are known.
+  const size_t first = one.tdoa[0]->tdoas.size();
+  EXPECT_GT(first, 4u * 25u);
+  for (size_t j = 0; j < many.tdoa.size(); ++j) {
+    EXPECT_GE(many.tdoa[j]->tdoas.size() + 8, first) << "MD" << j;
+    for (const auto& m : many.tdoa[j]->tdoas) {
+      const Eigen::Vector3d& p = many.md_pos[j];
+      const double truth = (p - kAdPositions[m.id1]).norm() - (p - kAdPositions[m.id0]).norm();
+      ASSERT_NEAR(m.distance_diff_m, truth, 0.03) << "MD" << j;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace landloc::sim
