@@ -17,6 +17,8 @@ add_library(landloc_sim STATIC
   uwb/tdma_poller.cpp
   drone.cpp
   mission.cpp
+  ranging_mode.cpp
+  tdoa_ranging.cpp
   scenario.cpp
 )
 file(GLOB LANDLOC_SIM_AREAS CONFIGURE_DEPENDS

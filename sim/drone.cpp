@@ -120,4 +120,9 @@ void Drone::on_anchor_range(const est::RangeMeasurement& m) {
   estimator_.add_range(m, now_us());
 }
 
+void Drone::fuse_tdoa(const est::TdoaMeasurement& m) {
+  ++tdoas_received_;
+  estimator_.add_tdoa(m, now_us());
+}
+
 }  // namespace landloc::sim

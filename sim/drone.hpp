@@ -130,6 +130,9 @@ class Drone final : public swarm::AnchorRangeSink {
   // Where the UWB device's range results go by default (the mission-drone role); exposed so a
   // caller that hooks the device can pass results on.
   void handle_range(const uwb::RangeResult& r) { role_.on_range(r); }
+  // A TDoA from listening to the ADs' beacons (ranging mode tdoa) goes to the EKF.
+  void fuse_tdoa(const est::TdoaMeasurement& m);
+  uint32_t tdoas_received() const { return tdoas_received_; }
 
  private:
   void tick();
@@ -153,6 +156,7 @@ class Drone final : public swarm::AnchorRangeSink {
   uint64_t flow_every_ = 10, tof_every_ = 25, log_every_ = 10;
   EventId next_ = kNoEvent;
   bool parked_ = false;
+  uint32_t tdoas_received_ = 0;
   std::vector<DroneSample> log_;
   std::vector<RangeSample> range_log_;
   SensorRecord sensors_;

@@ -9,6 +9,7 @@
 #include "core/swarm/anchor_drone.hpp"
 #include "core/swarm/tdma_schedule.hpp"
 #include "sim/paper_layout.hpp"
+#include "sim/tdoa_ranging.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
 
 namespace landloc::sim {
@@ -41,6 +42,7 @@ const char* to_string(System s) {
 MissionResult run_mission(const MissionConfig& cfg) {
   MissionResult out;
   out.system = cfg.system;
+  out.ranging_mode = cfg.ranging.mode;
   if (cfg.mission_drones < 1 || cfg.mission_drones > swarm::kMaxMissionDrones) {
     out.error = "mission_drones must be between 1 and " + std::to_string(swarm::kMaxMissionDrones);
     return out;
@@ -65,6 +67,10 @@ MissionResult run_mission(const MissionConfig& cfg) {
   }
   if (f.late_md_join_s >= 0.0 && cfg.mission_drones < 2) {
     out.error = "faults.late_md_join_s needs at least 2 mission-drones (the last one joins late)";
+    return out;
+  }
+  if (cfg.ranging.mode == RangingMode::BroadcastTwr) {
+    out.error = "ranging.mode broadcast-twr is not built yet (issue 14, item 3)";
     return out;
   }
   UwbTestbed bed(cfg.channel, cfg.seed);
@@ -216,12 +222,18 @@ MissionResult run_mission(const MissionConfig& cfg) {
   const bool late_join = f.late_md_join_s >= 0.0;
   std::vector<std::unique_ptr<swarm::AnchorDroneRole>> serve(m);
   std::vector<double> ad_energy0(m);
+  const std::unique_ptr<TdoaRanging> tdoa = make_tdoa_ranging(cfg.ranging, m, first_live);  // ranging: tdoa
   for (int i = first_live; i < m; ++i) {
     if (!lps) {
       const Drone& d = *ad_drones[i];
       out.ads[i].landed = d.body().state().position_m;
       out.ads[i].announced = cfg.system == System::IdealLanding ? out.ads[i].target : d.estimated_position();
       ad_drones[i]->park();  // landed, its position announced: only its radio matters from here
+    }
+    if (tdoa) {
+      tdoa->add_anchor(i, anchors[i], out.ads[i].announced);
+      ad_energy0[i] = energy_j(anchors[i], q);
+      continue;
     }
     swarm::AnchorDroneConfig a;
     a.index = static_cast<uint8_t>(i - first_live);
@@ -237,9 +249,13 @@ MissionResult run_mission(const MissionConfig& cfg) {
     dev->set_handler(serve[i].get());
     ad_energy0[i] = energy_j(dev, q);
   }
-  for (int i = m - 1; i >= first_live + 1; --i) anchors[i]->arm_timeout(serve[i]->start(anchors[i]->radio()));
-  q.run_until(q.now() + from_microseconds(1000));
-  anchors[first_live]->arm_timeout(serve[first_live]->start(anchors[first_live]->radio()));
+  if (tdoa) {
+    tdoa->start_anchors();
+  } else {
+    for (int i = m - 1; i >= first_live + 1; --i) anchors[i]->arm_timeout(serve[i]->start(anchors[i]->radio()));
+    q.run_until(q.now() + from_microseconds(1000));
+    anchors[first_live]->arm_timeout(serve[first_live]->start(anchors[first_live]->radio()));
+  }
   const double t_serving = to_seconds(q.now());
   out.serving_from_s = t_serving;
   if (f.ad_failure_index >= 0 && !out.ads[f.ad_failure_index].failed) {
@@ -283,6 +299,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     out.mds[j].eval_to_s = out.circle_to_s;
     if (late_join && j == n - 1) continue;  // powered on later (below)
     d->start();
+    if (tdoa) tdoa->listen(*d);
   }
   // While the ranges converge their EKFs on the ground, the MDs' commanders still rest where the
   // estimators started (the origin); once converged, the flight is planned from where each MD
@@ -315,7 +332,11 @@ MissionResult run_mission(const MissionConfig& cfg) {
     t_end = std::max(t_end, t_late_takeoff + 3.0 + cfg.circle_duration_s + 3.5);
     q.schedule_at(from_seconds(t_join), [&, j, first_live] {
       mds[j]->start();
-      serve[first_live]->announce_mission_drones(static_cast<uint8_t>(n));
+      if (tdoa) {
+        tdoa->listen(*mds[j]);  // nothing to announce: the ADs' schedule does not know the MDs
+      } else {
+        serve[first_live]->announce_mission_drones(static_cast<uint8_t>(n));
+      }
     });
     q.schedule_at(from_seconds(t_late_takeoff - 0.05), [&, j, t_late_takeoff] { plan_flight(j, t_late_takeoff); });
     q.schedule_at(from_seconds(out.mds[j].eval_from_s), [&, j] { md_energy0[j] = energy_j(mds[j]->uwb(), q); });
@@ -340,6 +361,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     out.mds[j].range_log = mds[j]->range_log();
     out.mds[j].sensors = mds[j]->sensor_record();
     out.mds[j].ranges = mds[j]->ranges_received();
+    out.mds[j].tdoas = mds[j]->tdoas_received();
   }
   out.sim_seconds = to_seconds(q.now());
   return out;

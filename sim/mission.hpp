@@ -13,6 +13,7 @@
 
 #include "core/swarm/asl/asl_role.hpp"
 #include "sim/drone.hpp"
+#include "sim/ranging_mode.hpp"
 #include "sim/uwb/channel_model.hpp"
 #include "sim/uwb/foreign_transmitter.hpp"
 
@@ -56,6 +57,7 @@ struct MissionConfig {
   uint32_t slot_us = 3000;               // paper §IV
   uint16_t asl_measurements_per_pair = 100;  // n_meas, paper §IV-C
   bool record_md_sensors = false;  // keep each MD's sensor streams (for --usd-logs)
+  RangingConfig ranging{};         // scenario key `ranging` (issue 14); default: the paper's TDMA
   FaultConfig faults{};
 };
 
@@ -73,6 +75,7 @@ struct MdOutcome {
   SensorRecord sensors;                // when MissionConfig::record_md_sensors
   std::vector<double> ranges_from_ad0_s;  // arrival times of the serving leader's (AD0's) ranges (round period)
   uint32_t ranges = 0;
+  uint32_t tdoas = 0;        // TDoAs handed to the EKF (ranging mode tdoa)
   double uwb_power_w = 0.0;  // mean over the circle
   double eval_from_s = 0.0, eval_to_s = 0.0;  // its evaluation window (its own circle's cruise)
   bool joined_late = false;
@@ -81,6 +84,7 @@ struct MdOutcome {
 struct MissionResult {
   std::string error;  // empty when the mission completed
   System system = System::IdealLanding;
+  RangingMode ranging_mode = RangingMode::TdmaTwr;
   std::vector<AdOutcome> ads;
   std::vector<MdOutcome> mds;
   double circle_from_s = 0.0, circle_to_s = 0.0;  // the evaluation window (cruise part of the circle)

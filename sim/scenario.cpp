@@ -152,7 +152,8 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
   }
   Reader in(file_name);
   MissionConfig& c = r.config;
-  in.only_keys(root, "", {"system", "mission_drones", "seed", "circle", "anchors", "tdma", "asl", "channel", "faults"});
+  in.only_keys(root, "", {"system", "mission_drones", "seed", "circle", "anchors", "tdma", "asl", "channel", "faults",
+                      "ranging"});
   const YAML::Node sys = root["system"];
   if (!sys) {
     in.fail(root, "system", "missing (ideal-landing, automatic-landing, self-localizing or lps)");
@@ -183,6 +184,19 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
     in.only_keys(s, "tdma", {"slot_us"});
     // A 3-way DS-TWR exchange lasts ≈ 2.1 ms (bench/results.json): a shorter slot collides.
     in.integer(s, "tdma", "slot_us", 2200, 100000, &c.slot_us);
+  }
+  if (in.section(root, "ranging", &s)) {
+    in.only_keys(s, "ranging", {"mode", "beacon_cycle_us"});
+    if (const YAML::Node k = s["mode"]) {
+      if (!k.IsScalar() || !parse_ranging_mode(k.Scalar(), &c.ranging.mode)) {
+        in.fail(k, "ranging.mode", "must be tdma-twr, broadcast-twr or tdoa, got '" +
+                                       (k.IsScalar() ? k.Scalar() : std::string("a non-scalar")) + "'");
+      } else if (c.ranging.mode == RangingMode::BroadcastTwr) {
+        in.fail(k, "ranging.mode", "broadcast-twr is not built yet (issue 14, item 3); use tdma-twr or tdoa");
+      }
+    }
+    // Every AD beacons once per cycle in a 500 µs slot: six (LPS) need 3 ms (core/swarm/beacon).
+    in.integer(s, "ranging", "beacon_cycle_us", 3000, 100000, &c.ranging.beacon.cycle_us);
   }
   if (in.section(root, "asl", &s)) {
     in.only_keys(s, "asl", {"measurements_per_pair"});

@@ -156,6 +156,7 @@ nlohmann::json summary_json(const sim::MissionResult& r, const RunMetrics& m) {
   nlohmann::json j;
   j["system"] = sim::to_string(r.system);
   j["mission_drones"] = r.mds.size();
+  j["ranging_mode"] = sim::to_string(r.ranging_mode);
   j["evaluation_window_s"] = {r.circle_from_s, r.circle_to_s};
   j["l_rmse_m"] = m.l_rmse_m;
   j["c_rmse_m"] = m.c_rmse_m;
@@ -180,6 +181,7 @@ nlohmann::json summary_json(const sim::MissionResult& r, const RunMetrics& m) {
   nlohmann::json mds = nlohmann::json::array();
   for (const auto& md : r.mds) {
     mds.push_back({{"ranges", md.ranges},
+                   {"tdoas", md.tdoas},
                    {"uwb_power_w", md.uwb_power_w},
                    {"evaluation_window_s", {md.eval_from_s, md.eval_to_s}},
                    {"joined_late", md.joined_late}});

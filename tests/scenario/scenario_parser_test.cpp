@@ -39,6 +39,19 @@ channel: {rx_noise_sigma_m: 0.05, link_bias_mean_m: 0.01, link_bias_sigma_m: 0.0
   EXPECT_DOUBLE_EQ(r.config.channel.packet_loss, 0.05);
 }
 
+TEST(Scenario, RangingModeDefaultsToThePapersTdmaAndParsesTdoa) {
+  const ScenarioResult d = parse_scenario("system: lps\n", "d.yaml");
+  ASSERT_TRUE(d.ok) << d.error;
+  EXPECT_EQ(d.config.ranging.mode, RangingMode::TdmaTwr);
+  const ScenarioResult t = parse_scenario("system: automatic-landing\nranging:\n  mode: tdoa\n  beacon_cycle_us: 20000\n", "t.yaml");
+  ASSERT_TRUE(t.ok) << t.error;
+  EXPECT_EQ(t.config.ranging.mode, RangingMode::Tdoa);
+  EXPECT_EQ(t.config.ranging.beacon.cycle_us, 20000u);
+  const ScenarioResult e = parse_scenario("system: lps\nranging:\n  mode: tdma-twr\n", "e.yaml");
+  ASSERT_TRUE(e.ok) << e.error;
+  EXPECT_EQ(e.config.ranging.mode, RangingMode::TdmaTwr);
+}
+
 TEST(Scenario, DefaultsFillWhatIsNotGiven) {
   const ScenarioResult r = parse_scenario("system: lps\n");
   ASSERT_TRUE(r.ok) << r.error;
@@ -121,6 +134,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system: lps\nfaults:\n  asl_leader_failure: yes please\n", "faults.asl_leader_failure", 3},
         BadCase{"system: lps\nfaults:\n  asl_leader_failure: true\n", "faults.asl_leader_failure", 3},  // no ASL in LPS
         BadCase{"system: lps\nmission_drones: 1\nfaults:\n  late_md_join_s: 5\n", "faults.late_md_join_s", 4},
+        BadCase{"system: lps\nranging: tdoa\n", "ranging", 2},                          // not a map
+        BadCase{"system: lps\nranging:\n  mode: beacons\n", "ranging.mode", 3},           // unknown mode
+        BadCase{"system: lps\nranging:\n  mode: [tdoa]\n", "ranging.mode", 3},            // wrong type
+        BadCase{"system: lps\nranging:\n  mode: broadcast-twr\n", "ranging.mode", 3},     // not built yet
+        BadCase{"system: lps\nranging:\n  mod: tdoa\n", "ranging.mod", 3},                // misspelt key
+        BadCase{"system: lps\nranging:\n  beacon_cycle_us: 1000\n", "ranging.beacon_cycle_us", 3},  // < 6 slots
         BadCase{"- system: lps\n", "map", 1},                                             // not a map at all
         BadCase{"system: lps\ncircle: {radius_m: 1.5\n", "YAML", 3},  // broken YAML: where the parser stopped
         // Found by fuzz/scenario_parser_fuzz.cpp: a map as a key used to end the program.

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+// Whole missions in each ranging mode (issue 14): the MDs localize on what the mode gives them.
+// Short circles (8 s) and one seed keep the suite fast; the figures come from `landloc scale`.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/mission.hpp"
+
+namespace landloc::sim {
+namespace {
+
+double l_rmse(const MissionResult& r) {
+  double se = 0;
+  int k = 0;
+  for (const auto& md : r.mds) {
+    for (const auto& x : md.log) {
+      if (x.t_s < r.circle_from_s || x.t_s > r.circle_to_s) continue;
+      se += (x.estimate - x.truth).squaredNorm();
+      ++k;
+    }
+  }
+  return k ? std::sqrt(se / k) : NAN;
+}
+
+MissionResult tdoa_mission(System system, int mds, uint64_t seed = 3) {
+  MissionConfig c;
+  c.system = system;
+  c.mission_drones = mds;
+  c.seed = seed;
+  c.circle_duration_s = 8.0;
+  c.ranging.mode = RangingMode::Tdoa;
+  return run_mission(c);
+}
+
+TEST(RangingMode, TdoaMissionLocalizesEveryListeningMd) {
+  const MissionResult r = tdoa_mission(System::AutomaticLanding, 4);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const double e = l_rmse(r);
+  RecordProperty("l_rmse_m", std::to_string(e));
+  EXPECT_LT(e, 0.35);
+  const double span = r.sim_seconds - r.serving_from_s;
+  for (const auto& md : r.mds) {
+    EXPECT_EQ(md.ranges, 0u);  // nothing but TDoAs: the MDs never transmit
+    EXPECT_GT(md.tdoas / span, 300.0);  // 4 ADs at 100 Hz, one TDoA per beacon heard
+  }
+}
+
+TEST(RangingMode, TdoaMissionSurvivesADeadAnchor) {
+  MissionConfig c;
+  c.system = System::IdealLanding;
+  c.mission_drones = 4;
+  c.seed = 5;
+  c.circle_duration_s = 8.0;
+  c.ranging.mode = RangingMode::Tdoa;
+  c.faults.ad_failure_index = 0;  // the schedule keeper dies: AD1 takes over, AD0's slot stays empty
+  c.faults.ad_failure_after_s = 4.0;
+  const MissionResult r = run_mission(c);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_LT(l_rmse(r), 0.5);
+}
+
+TEST(RangingMode, BroadcastTwrIsRefusedByName) {
+  MissionConfig c;
+  c.ranging.mode = RangingMode::BroadcastTwr;
+  const MissionResult r = run_mission(c);
+  EXPECT_NE(r.error.find("broadcast-twr"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace landloc::sim
