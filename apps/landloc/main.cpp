@@ -4,6 +4,7 @@
 //   landloc reproduce --out DIR              the paper's matrix, table, results.json, figures
 //   landloc faults DIR --out OUT             fault scenarios against their fault-free twins
 //   landloc rates --out OUT                  what the MDs' update rate costs, under channel variants
+//   landloc scale --out OUT                  ranging modes × 4 … 128 MDs (issue 14): scale.json
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -21,6 +22,7 @@
 #include "apps/landloc/experiment.hpp"
 #include "apps/landloc/faults_command.hpp"
 #include "apps/landloc/rates_command.hpp"
+#include "apps/landloc/scale_command.hpp"
 #include "apps/landloc/parallel_runs.hpp"
 #include "apps/landloc/output_files.hpp"
 #include "eval/log_replay.hpp"
@@ -330,7 +332,16 @@ int main(int argc, char** argv) {
   rc->add_option("--out", rates.out_dir, "output directory (rates.json)")->required();
   rc->add_option("--repetitions", rates.repetitions, "seeds per cell (1, 2, …)");
   rc->add_option("--jobs", rates.jobs, "missions run in parallel");
+  app::ScaleOptions scale;
+  scale.jobs = jobs;
+  auto* sc = app.add_subcommand("scale", "ranging modes (tdma-twr, tdoa) × 4 … 128 MDs, automatic landing");
+  sc->add_option("--out", scale.out_dir, "output directory (scale.json)")->required();
+  sc->add_option("--repetitions", scale.repetitions, "seeds per cell (1, 2, …)");
+  sc->add_option("--circle-s", scale.circle_s, "circle duration, s");
+  sc->add_option("--max-mds", scale.max_mission_drones, "largest swarm (rows 4, 8, … up to it)");
+  sc->add_option("--jobs", scale.jobs, "missions run in parallel");
   CLI11_PARSE(app, argc, argv);
+  if (*sc) return app::scale_command(scale);
   if (*fc) return app::faults_command(faults);
   if (*rc) return app::rates_command(rates);
   if (*run) return run_command(scenario, out, usd_logs);

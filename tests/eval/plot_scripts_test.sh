@@ -108,6 +108,22 @@ echo '{"uwb": {}}' >"$work/no_swarm.json"
 expect_input_error "no swarm section" "$py" "$src/tools/plot_scaling.py" "$work/no_swarm.json" "$work/bad/s.png"
 echo '{"swarm": {"realtime_factor": {"paper_swarm": -1}, "md_scaling": [{}]}}' >"$work/bad_swarm.json"
 expect_input_error "negative factor" "$py" "$src/tools/plot_scaling.py" "$work/bad_swarm.json" "$work/bad/s.png"
+# tools/plot_scale.py on a synthetic scale.json (two modes, 4 … 32 MDs).
+"$py" - "$work/scale.json" <<'PY' || fail "could not write scale.json"
+import json, sys
+rows = []
+for mode, rate in (("tdma-twr", lambda n: 330.0 / n), ("tdoa", lambda n: 390.0)):
+    for n in (4, 8, 16, 32):
+        rows.append({"mode": mode, "mission_drones": n, "l_rmse_m": 0.15 + 0.001 * n, "measurements_per_s_per_md": rate(n),
+                     "position_update_hz": rate(n) / 4, "md_uwb_power_w": 0.3, "ad_uwb_power_w": 0.2, "repetitions": 5})
+with open(sys.argv[1], "w") as f:
+    json.dump({"rows": rows}, f)
+PY
+"$py" "$src/tools/plot_scale.py" "$work/scale.json" "$work/figures/scale.png" || fail "plot_scale.py exit $?"
+expect_png "$work/figures/scale.png"
+echo '{"rows": [{"mode": "tdoa", "mission_drones": 4, "l_rmse_m": -1}]}' >"$work/bad_scale.json"
+expect_input_error "negative l-RMSE" "$py" "$src/tools/plot_scale.py" "$work/bad_scale.json" "$work/bad/s.png"
+expect_input_error "no rows" "$py" "$src/tools/plot_scale.py" "$work/bad_swarm.json" "$work/bad/s.png"
 if [ -e "$work/bad" ]; then fail "a failed run wrote output"; fi
 
 if [ $failures -ne 0 ]; then echo "$failures check(s) failed"; exit 1; fi
