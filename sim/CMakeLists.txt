@@ -10,12 +10,15 @@ add_library(landloc_sim STATIC
   uwb/flight_error.cpp
   uwb/energy_meter.cpp
   uwb/medium.cpp
+  uwb/reception_model.cpp
   uwb/sim_radio.cpp
   uwb/foreign_transmitter.cpp
   uwb/uwb_device.cpp
   uwb/tdma_poller.cpp
   drone.cpp
   mission.cpp
+  ranging_mode.cpp
+  tdoa_ranging.cpp
   scenario.cpp
 )
 file(GLOB LANDLOC_SIM_AREAS CONFIGURE_DEPENDS

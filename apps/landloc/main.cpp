@@ -6,6 +6,7 @@
 //   landloc rates --out OUT                  what the MDs' update rate costs, under channel variants
 //   landloc view DIR                         DIR/view.html: a 3D viewer of a run or replay output
 //   landloc sweep GRID.yaml --out DIR        a study grid's cells (sharded, resumable); merge → table
+//   landloc scale --out OUT                  ranging modes × 4 … 128 MDs (issue 14): scale.json
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -25,6 +26,7 @@
 #include "apps/landloc/rates_command.hpp"
 #include "apps/landloc/sweep_command.hpp"
 #include "apps/landloc/merge_command.hpp"
+#include "apps/landloc/scale_command.hpp"
 #include "apps/landloc/parallel_runs.hpp"
 #include "apps/landloc/output_files.hpp"
 #include "apps/landloc/view/view_command.hpp"
@@ -353,7 +355,16 @@ int main(int argc, char** argv) {
   mc->add_option("--out", merge.table, "table path without extension")->required();
   bool merge_no_figures = false;
   mc->add_flag("--no-figures", merge_no_figures, "skip the matplotlib figures");
+  app::ScaleOptions scale;
+  scale.jobs = jobs;
+  auto* scl = app.add_subcommand("scale", "ranging modes (tdma-twr, tdoa) × 4 … 128 MDs, automatic landing");
+  scl->add_option("--out", scale.out_dir, "output directory (scale.json)")->required();
+  scl->add_option("--repetitions", scale.repetitions, "seeds per cell (1, 2, …)");
+  scl->add_option("--circle-s", scale.circle_s, "circle duration, s");
+  scl->add_option("--max-mds", scale.max_mission_drones, "largest swarm (rows 4, 8, … up to it)");
+  scl->add_option("--jobs", scale.jobs, "missions run in parallel");
   CLI11_PARSE(app, argc, argv);
+  if (*scl) return app::scale_command(scale);
   if (*vc) return app::view_command(view_dir);
   if (*sc) return app::sweep_command(sweep);
   merge.figures = !merge_no_figures;
