@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/swarm/anchor_drone.hpp"
+#include "core/swarm/asl/asl_frame.hpp"
 #include "core/swarm/tdma_schedule.hpp"
 #include "sim/paper_layout.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
@@ -175,31 +176,37 @@ MissionResult run_mission(const MissionConfig& cfg) {
       }
     }
     out.asl_ran = true;
-    const int leader = out.ads[0].failed ? 1 : 0;  // AD1 succeeds a dead AD0 (AslRole)
+    bool alive[swarm::kMaxAnchors];
+    for (int i = 0; i < m; ++i) alive[i] = !out.ads[i].failed;
+    const int leader = swarm::asl_expected_leader(alive, static_cast<uint8_t>(m));  // its successor when AD0 is dead
     out.asl_leader = asl[leader]->leader_index();
     out.asl = asl[out.asl_leader]->timings();
     if (asl_failed) {
       out.error = "anchor self-localization did not complete";
       return out;
     }
-    // Each AD takes its ASL position as its estimate; the frame is the leader's nominal take-off
-    // point with the next AD along +x, turned into the take-off layout's frame (the paper's layout
-    // puts AD1 on +x of AD0 and AD2 at y > 0, so with AD0 leading the turn is the identity).
+    // Each AD takes its ASL position, turned into the take-off layout's frame (AslFrame), as its
+    // estimate, and its commander holds there.
     const double t_reset = to_seconds(q.now());
-    const int lead = out.asl_leader;
-    const Eigen::Vector2d axis = (kAdTakeoffs[lead + 1] - kAdTakeoffs[lead]).head<2>();
-    const float ax_c = static_cast<float>(axis.x() / axis.norm()), ax_s = static_cast<float>(axis.y() / axis.norm());
+    swarm::AslTakeoffLayout layout;
+    layout.anchors = static_cast<uint8_t>(m);
+    for (int i = 0; i < m; ++i) {
+      layout.xy_m[i][0] = static_cast<float>(kAdTakeoffs[i].x());
+      layout.xy_m[i][1] = static_cast<float>(kAdTakeoffs[i].y());
+    }
+    swarm::AslFrame frame;
+    if (!frame.set(layout, static_cast<uint8_t>(out.asl_leader))) {
+      out.error = "anchor self-localization: no take-off frame for leader AD" + std::to_string(out.asl_leader);
+      return out;
+    }
     for (int i = 0; i < m; ++i) {
       if (out.ads[i].failed) continue;
       Drone& d = *ad_drones[i];
-      const float* p = asl[i]->position();
-      const Eigen::Vector3f pos(ax_c * p[0] - ax_s * p[1] + static_cast<float>(kAdTakeoffs[lead].x()),
-                                ax_s * p[0] + ax_c * p[1] + static_cast<float>(kAdTakeoffs[lead].y()),
-                                d.estimator().state().position.z());
       const Eigen::Matrix3f R = d.estimator().state().attitude.toRotationMatrix();
-      const float yaw = std::atan2(R(1, 0), R(0, 0));
-      d.estimator().reset_known(pos, yaw, 0.05f);
-      d.commander().hold_in_new_frame(t_reset, pos.cast<double>(), yaw);
+      const swarm::AslEkfReset reset = frame.ekf_reset(asl[i]->position(), d.estimator().state().position.z(), std::atan2(R(1, 0), R(0, 0)));
+      const Eigen::Vector3f pos(reset.position_m[0], reset.position_m[1], reset.position_m[2]);
+      d.estimator().reset_known(pos, reset.yaw_rad, reset.position_std_m);
+      d.commander().hold_in_new_frame(t_reset, pos.cast<double>(), reset.yaw_rad);
       anchors[i]->set_handler(nullptr);
       anchors[i]->on_result = [&d](const uwb::RangeResult& r) { d.handle_range(r); };
     }
@@ -223,10 +230,11 @@ MissionResult run_mission(const MissionConfig& cfg) {
       out.ads[i].announced = cfg.system == System::IdealLanding ? out.ads[i].target : d.estimated_position();
       ad_drones[i]->park();  // landed, its position announced: only its radio matters from here
     }
+    const swarm::AslServingSlot slot = swarm::asl_serving_slot(static_cast<uint8_t>(i), static_cast<uint8_t>(first_live), static_cast<uint8_t>(m), 0);
     swarm::AnchorDroneConfig a;
-    a.index = static_cast<uint8_t>(i - first_live);
-    a.anchors = static_cast<uint8_t>(m - first_live);
-    a.first_ad_id = static_cast<uint8_t>(first_live);
+    a.index = slot.index;
+    a.anchors = slot.anchors;
+    a.first_ad_id = slot.first_ad_id;
     a.mission_drones = static_cast<uint8_t>(late_join ? n - 1 : n);
     a.first_md_id = kFirstMdId;
     a.slot_us = cfg.slot_us;

@@ -11,6 +11,11 @@ add_test(NAME crazyflie_port_cross_compiles_oot
          COMMAND ${LANDLOC_CF_DIR}/ci/check_port.sh ${CMAKE_BINARY_DIR}/crazyflie-port-oot oot)
 set_tests_properties(crazyflie_port_cross_compiles crazyflie_port_cross_compiles_oot
                      PROPERTIES LABELS mcu SKIP_RETURN_CODE 77 TIMEOUT 600)
+# 1b. The stack budget: the deepest call chain from each task entry (-fstack-usage,
+#     -fcallgraph-info; virtual calls over every override) + 256 B against that task's stack.
+add_test(NAME crazyflie_port_stack_budget
+         COMMAND ${LANDLOC_CF_DIR}/ci/stack_budget.sh ${CMAKE_BINARY_DIR}/crazyflie-port-stack)
+set_tests_properties(crazyflie_port_stack_budget PROPERTIES LABELS "port;mcu" SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # 2. Host unit tests of the port's logic: the real port sources against fakes of the declared
 #    firmware functions (tests/fake_firmware.cpp).
@@ -28,8 +33,10 @@ target_sources(landloc_crazyflie_port_tests PRIVATE ${LANDLOC_CF_TESTS})
 target_include_directories(landloc_crazyflie_port_tests PRIVATE ${LANDLOC_CF_DIR} ${LANDLOC_CF_DIR}/src ${LANDLOC_CF_DIR}/tests)
 # The OOT estimator build's code is a superset of the stock one's (oot_estimator.cpp only adds):
 # the host tests build that one, so the hooks are tested too.
-target_compile_definitions(landloc_crazyflie_port_tests PRIVATE LANDLOC_CF_API_ONLY CONFIG_ESTIMATOR_OOT=1)
+# The fragment's CONFIG_APP_* as autoconf.h defines them.
+file(STRINGS ${LANDLOC_CF_DIR}/app-config-oot LANDLOC_CF_APP_OPTIONS REGEX "^CONFIG_APP_(STACKSIZE|PRIORITY)=[0-9]+$")
+target_compile_definitions(landloc_crazyflie_port_tests PRIVATE LANDLOC_CF_API_ONLY CONFIG_ESTIMATOR_OOT=1 ${LANDLOC_CF_APP_OPTIONS})
 # firmware_api.h mirrors the firmware's C types (anonymous structs in unions): GNU C++, not ISO.
 target_compile_options(landloc_crazyflie_port_tests PRIVATE -Wno-pedantic)
 target_link_libraries(landloc_crazyflie_port_tests PRIVATE landloc_core GTest::gtest_main)
-gtest_discover_tests(landloc_crazyflie_port_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS crazyflie)
+gtest_discover_tests(landloc_crazyflie_port_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "crazyflie;port")

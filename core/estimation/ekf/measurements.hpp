@@ -29,6 +29,9 @@ struct FlowMeasurement {
   // σ in these (scaled) units: the Crazyflie's 2 raw counts (REFERENCE.md §4) × 0.1. Taking 2 in
   // scaled units makes flow ten times too weak and a flow-only hover drifts by metres.
   float std_px = 0.2f;
+  // σ of dpixel_y when it differs (the Crazyflie's flowMeasurement_t carries stdDevX and
+  // stdDevY); 0: std_px for both axes.
+  float std_y_px = 0.0f;
 };
 
 // VL53L1x distance to the floor along the body −z axis.

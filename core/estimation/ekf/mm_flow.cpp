@@ -20,7 +20,8 @@ ScalarMeasurement flow_model(const NavState& x, const FlowMeasurement& m, const 
   out.H(kDx) = -k * v / z * R(2, 1);
   out.H(kDy) = k * v / z * R(2, 0);
   out.observation = axis == 0 ? m.dpixel_x : m.dpixel_y;
-  out.variance = m.std_px * m.std_px;
+  const float std_px = axis == 1 && m.std_y_px > 0.0f ? m.std_y_px : m.std_px;  // mm_flow.c: stdDevY for y
+  out.variance = std_px * std_px;
   out.valid = true;
   return out;
 }

@@ -5,7 +5,6 @@
 
 #include <Eigen/Geometry>
 
-#include "core/estimation/mds/symmetric_eigen.hpp"
 
 namespace landloc::est {
 
@@ -20,31 +19,42 @@ const char* to_string(MdsStatus status) {
 }
 
 MdsResult classical_mds(const DistanceMatrix& d, int dims) {
+  MdsWorkspace work;
   MdsResult out;
+  classical_mds(d, dims, work, out);
+  return out;
+}
+
+void classical_mds(const DistanceMatrix& d, int dims, MdsWorkspace& work, MdsResult& out) {
+  out.status = MdsStatus::BadSize;
+  out.stress = 0.0f;
   const int n = static_cast<int>(d.rows());
-  if (dims < 2 || dims > 3 || n != d.cols() || n < dims + 1 || n > kMaxMdsAnchors) return out;
+  if (dims < 2 || dims > 3 || n != d.cols() || n < dims + 1 || n > kMaxMdsAnchors) return;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       const float v = d(i, j);
       const bool bad = !std::isfinite(v) || v < 0.0f || (i == j && v > 1e-6f) || std::fabs(v - d(j, i)) > 1e-3f * (1.0f + v);
       if (bad) {
         out.status = MdsStatus::BadDistances;
-        return out;
+        return;
       }
     }
   }
   // B = −½ J D² J with J = I − 11ᵀ/n: double centring of the squared distances.
-  DistanceMatrix sq = d.cwiseProduct(d);
+  DistanceMatrix& sq = work.squared;
+  sq = d.cwiseProduct(d);
   const Eigen::Matrix<float, Eigen::Dynamic, 1, 0, kMaxMdsAnchors, 1> row_mean = sq.rowwise().mean();
   const float all_mean = row_mean.mean();
-  DistanceMatrix B(n, n);
+  DistanceMatrix& B = work.centred;
+  B.resize(n, n);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) B(i, j) = -0.5f * (sq(i, j) - row_mean(i) - row_mean(j) + all_mean);
   }
-  const SymmetricEigen eig = symmetric_eigen(B);
+  const SymmetricEigen& eig = work.eigen;
+  symmetric_eigen(B, work.rotated, work.eigen);
   if (!eig.converged) {
     out.status = MdsStatus::Degenerate;
-    return out;
+    return;
   }
   // The largest `dims` eigenvalues give the coordinates X = V·√Λ (paper §IV-C).
   out.coordinates = MdsCoordinates::Zero(n, 3);
@@ -53,7 +63,7 @@ MdsResult classical_mds(const DistanceMatrix& d, int dims) {
     const float lambda = eig.values(k);
     if (!(lambda > 1e-6f * largest) || !(lambda > 0.0f)) {
       out.status = MdsStatus::Degenerate;
-      return out;
+      return;
     }
     out.coordinates.col(k) = eig.vectors.col(k) * std::sqrt(lambda);
   }
@@ -68,7 +78,6 @@ MdsResult classical_mds(const DistanceMatrix& d, int dims) {
   }
   out.stress = std::sqrt(s / static_cast<float>(pairs));
   out.status = MdsStatus::Ok;
-  return out;
 }
 
 bool fix_gauge(MdsCoordinates& x, int dims) {

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "core/estimation/mds/symmetric_eigen.hpp"
+
 namespace landloc::est {
 
 inline constexpr int kMaxMdsAnchors = 16;
@@ -29,8 +31,19 @@ struct MdsResult {
   float stress = 0.0f;         // RMS of (‖p_i − p_j‖ − d_ij) over pairs, m
 };
 
+// Scratch for classical_mds, kept by the caller (an AslRole member on the drone) so that no
+// 16 × 16 matrix lives on the stack: the anchor-drone solves on the Loco deck's task, whose
+// stack is 1.8 kB (ports/crazyflie, ctest crazyflie_port_stack_budget).
+struct MdsWorkspace {
+  DistanceMatrix squared;
+  DistanceMatrix centred;
+  DistanceMatrix rotated;  // symmetric_eigen's working copy
+  SymmetricEigen eigen;
+};
+
 // `dims` is 2 (anchors at one height: the paper's hovering ADs) or 3.
-MdsResult classical_mds(const DistanceMatrix& distances, int dims);
+void classical_mds(const DistanceMatrix& distances, int dims, MdsWorkspace& work, MdsResult& out);
+MdsResult classical_mds(const DistanceMatrix& distances, int dims);  // its workspace on the stack (host)
 
 // Gauge of the paper: translate anchor 0 to the origin, rotate anchor 1 onto +x, reflect so that
 // anchor 2 has y > 0 (and, in 3D, anchor 3 z > 0). Returns false when anchors 0 and 1 coincide

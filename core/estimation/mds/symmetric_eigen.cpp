@@ -7,9 +7,16 @@ namespace landloc::est {
 
 SymmetricEigen symmetric_eigen(const SymmetricMatrix& input, int max_sweeps) {
   SymmetricEigen out;
+  SymmetricMatrix work;
+  symmetric_eigen(input, work, out, max_sweeps);
+  return out;
+}
+
+void symmetric_eigen(const SymmetricMatrix& input, SymmetricMatrix& a, SymmetricEigen& out, int max_sweeps) {
   const int n = static_cast<int>(input.rows());
-  SymmetricMatrix a = input;
-  out.vectors = SymmetricMatrix::Identity(n, n);
+  a = input;
+  out.converged = false;
+  out.vectors.setIdentity(n, n);
   float total = 0.0f;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) total += a(i, j) * a(i, j);
@@ -63,7 +70,6 @@ SymmetricEigen symmetric_eigen(const SymmetricMatrix& input, int max_sweeps) {
       out.vectors.col(i).swap(out.vectors.col(best));
     }
   }
-  return out;
 }
 
 }  // namespace landloc::est

@@ -20,5 +20,8 @@ struct SymmetricEigen {
 };
 
 SymmetricEigen symmetric_eigen(const SymmetricMatrix& a, int max_sweeps = 30);
+// The same into `out`, rotating a copy of `a` held in `work`: no matrix on the stack (the
+// anchor-drone runs it on the Loco deck's task, whose stack is 1.8 kB: ports/crazyflie).
+void symmetric_eigen(const SymmetricMatrix& a, SymmetricMatrix& work, SymmetricEigen& out, int max_sweeps = 30);
 
 }  // namespace landloc::est

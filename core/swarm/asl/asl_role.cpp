@@ -165,11 +165,13 @@ bool AslRole::all_pairs_known() const {
 void AslRole::solve(uwb::Radio& radio) {
   timings_.reports_complete_us = us_since_begin(radio);
   const int n = count_;
-  est::DistanceMatrix d(n, n);
+  est::DistanceMatrix& d = solve_distances_;  // members, not the stack (MdsWorkspace)
+  d.resize(n, n);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) d(i, j) = i == j ? 0.0f : distances_m_[i][j];
   }
-  est::MdsResult r = est::classical_mds(d, 2);
+  est::MdsResult& r = mds_result_;
+  est::classical_mds(d, 2, mds_work_, r);
   mds_status_ = r.status;
   if (r.status != est::MdsStatus::Ok || !est::fix_gauge(r.coordinates, 2)) {
     phase_ = AslPhase::Failed;

@@ -126,6 +126,11 @@ class AslRole final : public uwb::EventHandler, public uwb::FrameMonitor, public
   float coordinates_m_[kMaxAnchors][3] = {};
   float own_position_m_[3] = {0, 0, 0};
   AslTimings timings_{};
+  // The leader's solve: its matrices live here, not on the caller's stack (on the drone the
+  // Loco deck's 1.8 kB task runs it).
+  est::DistanceMatrix solve_distances_;
+  est::MdsWorkspace mds_work_;
+  est::MdsResult mds_result_;
 };
 
 }  // namespace landloc::swarm

@@ -37,6 +37,10 @@ typedef uint32_t TickType_t;
 #define portMAX_DELAY ((TickType_t)0xffffffffUL)
 /* FreeRTOS include/projdefs.h */
 typedef void (*TaskFunction_t)(void*);
+#define pdPASS ((BaseType_t)1)
+#define errCOULD_NOT_ALLOCATE_REQUIRED_MEMORY (-1)
+/* src/utils/interface/eprintf.h */
+typedef int (*putc_t)(int c);
 /* FreeRTOS include/task.h */
 struct tskTaskControlBlock;
 typedef struct tskTaskControlBlock* TaskHandle_t;
@@ -232,6 +236,10 @@ void systemWaitStart(void);
 /* src/hal/interface/usec_time.h */
 uint64_t usecTimestamp(void);
 
+/* src/modules/interface/console.h (consolePrintf is its macro over these) and src/utils/interface/eprintf.h */
+int consolePutchar(int ch);
+int eprintf(putc_t putcf, const char* fmt, ...);
+
 /* vendor/libdw1000/inc/libdw1000.h */
 void dwIdle(dwDevice_t* dev);
 void dwNewReceive(dwDevice_t* dev);
@@ -289,6 +297,8 @@ void appInit();
 
 #ifndef LANDLOC_CF_API_PROTOTYPES_ONLY
 /* ---- inline helpers of the firmware headers -------------------------------------------------- */
+/* src/modules/interface/console.h: the same macro. */
+#define consolePrintf(FMT, ...) eprintf(consolePutchar, FMT, ##__VA_ARGS__)
 /* src/modules/interface/estimator/estimator.h: static inline there too, over estimatorEnqueue(). */
 static inline void estimatorEnqueueDistance(const distanceMeasurement_t* distance) {
   measurement_t m;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # ctest entry (label mcu): cross-compiles the Crazyflie port and the parts of core/ it runs
-# (uwb, swarm's AD/MD roles, estimation/ekf) with the firmware's flags against
+# (uwb, swarm's AD/MD roles and ASL, estimation/ekf and mds) with the firmware's flags against
 # cf_api/firmware_api.h (CI has no firmware tree), links them into one relocatable object, and
 # checks that
 #   - every source is listed in the Kbuild files and every such core/ source has a wrapper;
@@ -18,10 +18,19 @@ root=$(cd "$here/../.." && pwd)
 out=${1:-$root/build/crazyflie-port}
 estimator=${2:-stock}
 case "$estimator" in
-  stock) option=() ;;
-  oot) option=(-DCONFIG_ESTIMATOR_OOT=1) ;;  # what the firmware's autoconf.h defines with CONFIG_ESTIMATOR_OOT=y
+  stock) option=(); fragment=$here/app-config ;;
+  oot) option=(-DCONFIG_ESTIMATOR_OOT=1); fragment=$here/app-config-oot ;;  # what autoconf.h defines with CONFIG_ESTIMATOR_OOT=y
   *) echo "estimator must be stock or oot" >&2; exit 2 ;;
 esac
+# The fragment's integer options, as the firmware's autoconf.h defines them (the app reads
+# CONFIG_APP_STACKSIZE and CONFIG_APP_PRIORITY).
+for key in CONFIG_APP_STACKSIZE CONFIG_APP_PRIORITY; do
+  value=$(sed -n "s/^$key=\([0-9][0-9]*\)\$/\1/p" "$fragment")
+  [[ -n "$value" ]] || { echo "FAIL: ${fragment#"$here/"} sets no $key" >&2; exit 1; }
+  option+=("-D$key=$value")
+done
+# ci/stack_budget.sh adds -fstack-usage -fcallgraph-info=su.
+read -r -a extra <<< "${LANDLOC_CF_EXTRA_FLAGS:-}"
 eigen=/usr/include/eigen3
 [[ -f "$eigen/Eigen/Core" ]] || { echo "NOTICE: Eigen headers not found in $eigen: SKIPPED"; exit 77; }
 for tool in arm-none-eabi-g++ arm-none-eabi-gcc arm-none-eabi-ld arm-none-eabi-nm arm-none-eabi-objdump; do
@@ -34,7 +43,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 rm -rf "$out" && mkdir -p "$out/obj"
 
 # 1. Kbuild lists exactly the sources of each folder; the core/ sources the port runs all have a
-#    wrapper (core/swarm/asl is not used on the drone yet).
+#    wrapper.
 for dir in src src/core src/c; do
   listed=$(sed -n 's/^obj-y *+= *//p' "$here/$dir/Kbuild" | tr ' ' '\n' | sed -n 's/\.o$//p' | sort)
   present=$(find "$here/$dir" -maxdepth 1 \( -name "*.cpp" -o -name "*.c" \) -printf "%f\n" | sed "s/\.[^.]*$//" | sort)
@@ -44,7 +53,8 @@ while IFS= read -r src; do
   rel=${src#"$root/core/"}
   wrapper="$here/src/core/${rel//\//_}"
   grep -qx "#include \"core/$rel\"" "$wrapper" 2>/dev/null || fail "core/$rel has no wrapper ${wrapper#"$here/"}"
-done < <( (find "$root/core/uwb" "$root/core/estimation/ekf" -name '*.cpp'; find "$root/core/swarm" -maxdepth 1 -name '*.cpp') | sort)
+done < <( (find "$root/core/uwb" "$root/core/estimation/ekf" "$root/core/estimation/mds" "$root/core/swarm/asl" -name '*.cpp'
+           find "$root/core/swarm" -maxdepth 1 -name '*.cpp') | sort)
 for wrapper in "$here"/src/core/*.cpp; do
   inc=$(sed -n 's/^#include "\(.*\)"$/\1/p' "$wrapper")
   [[ -f "$root/$inc" ]] || fail "${wrapper#"$here/"} includes $inc, which no longer exists"
@@ -55,7 +65,7 @@ arch=(-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -fno-math-errno
 common=("${arch[@]}" -Os -Werror -Wall -Wmissing-braces -Wdouble-promotion -fno-exceptions -fno-strict-aliasing
         -ffunction-sections -fdata-sections -D__firmware__ -DCRAZYFLIE_FW -DLANDLOC_CF_API_ONLY
         -I"$root" -I"$here" -I"$here/src" -isystem "$eigen"
-        -DNDEBUG -DEIGEN_NO_DEBUG -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE "${option[@]}")
+        -DNDEBUG -DEIGEN_NO_DEBUG -DEIGEN_NO_MALLOC -DEIGEN_DONT_VECTORIZE "${option[@]}" "${extra[@]}")
 n=0
 while IFS= read -r src; do
   obj="$out/obj/$(echo "${src#"$here/"}" | tr '/' '_').o"
@@ -95,4 +105,4 @@ unused=$(comm -23 <(echo "$expected") <(echo "$firmware_used"))
 echo "Crazyflie port ($estimator estimator): $n sources cross-compiled; firmware symbols used ($(echo "$firmware_used" | wc -l)):"
 echo "$firmware_used" | sed 's/^/  /'
 echo "Defined by the port for the firmware: $(comm -12 <(echo "$api") <(echo "$defined") | tr '\n' ' ')"
-arm-none-eabi-size -t "$out"/obj/*.o | tail -n 1 | awk '{print "text " $1 " B, data " $2 " B, bss " $3 " B (port + core/uwb, swarm, ekf; before --gc-sections)"}'
+arm-none-eabi-size -t "$out"/obj/*.o | tail -n 1 | awk '{print "text " $1 " B, data " $2 " B, bss " $3 " B (port + core/uwb, swarm, swarm/asl, ekf, mds; before --gc-sections)"}'

@@ -37,8 +37,16 @@ LocoAlgorithm g_algorithm;
 QueueRangeSink g_sink;
 RoleSupervisor g_supervisor;
 
-constexpr uint16_t kAppStackWords = 300;  // the flight loop only
-constexpr UBaseType_t kAppPriority = 1;   // as CONFIG_APP_PRIORITY's default
+// The app-config fragment's CONFIG_APP_STACKSIZE and CONFIG_APP_PRIORITY (autoconf.h in the
+// firmware build; ci/check_port.sh and the host tests define them from the fragment): this
+// appInit replaces the firmware's weak one, which would have read them. The stack is sized from
+// the measured deepest chain (ci/stack_budget.sh, ctest crazyflie_port_stack_budget).
+#if !defined(CONFIG_APP_STACKSIZE) || !defined(CONFIG_APP_PRIORITY)
+#error "CONFIG_APP_STACKSIZE and CONFIG_APP_PRIORITY come from the app-config fragment (autoconf.h)"
+#endif
+constexpr uint16_t kAppStackWords = CONFIG_APP_STACKSIZE;
+constexpr UBaseType_t kAppPriority = CONFIG_APP_PRIORITY;
+bool g_app_task_ok = false;
 constexpr TickType_t kFlightLoopTicks = 20;  // 20 ms at the firmware's 1 kHz tick
 
 uint64_t clock_us() { return usecTimestamp(); }
@@ -131,7 +139,8 @@ static uint32_t landloc_on_event(dwDevice_t*, uwbEvent_t event) {
   return g_algorithm.on_event(static_cast<landloc::cf::LocoEvent>(event));
 }
 
-static bool landloc_is_ranging_ok() { return g_algorithm.initialized(); }
+// Not OK without the app task: an AD would never fly nor serve.
+static bool landloc_is_ranging_ok() { return g_algorithm.initialized() && landloc::cf::g_app_task_ok; }
 
 static bool landloc_get_anchor_position(const uint8_t anchorId, point_t* position) {
   float p[3];
@@ -153,9 +162,13 @@ static const uwbAlgorithm_t kLandlocAlgorithm = {landloc_init,          landloc_
                                                  landloc_get_anchor_ids, landloc_get_anchor_ids};
 
 void appInit() {
+  using namespace landloc::cf;
   uwbTwrTagAlgorithm = kLandlocAlgorithm;
-  xTaskCreate(landloc::cf::app_task, "LANDLOC", landloc::cf::kAppStackWords, nullptr, landloc::cf::kAppPriority,
-              nullptr);
+  g_app_task_ok = xTaskCreate(app_task, "LANDLOC", kAppStackWords, nullptr, kAppPriority, nullptr) == pdPASS;
+  if (!g_app_task_ok) {
+    consolePrintf("LANDLOC: FAILED to create the app task (%u words): no flight, no serving; the Loco deck reports ranging not OK\n",
+                  static_cast<unsigned>(kAppStackWords));
+  }
 }
 
 }  // extern "C"

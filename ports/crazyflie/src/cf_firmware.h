@@ -14,6 +14,7 @@ extern "C" {
 #include "task.h"
 #include "system.h"
 #include "usec_time.h"
+#include "console.h"
 #include "libdw1000.h"
 #include "locodeck.h"
 #include "lpsTwrTag.h"

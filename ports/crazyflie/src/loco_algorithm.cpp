@@ -4,6 +4,10 @@
 #include <new>
 
 namespace landloc::cf {
+namespace {
+constexpr uint8_t kRequestServe = 1;
+constexpr uint8_t kRequestStop = 2;
+}  // namespace
 
 bool same_stack(const AppConfig& a, const AppConfig& b) {
   return a.role == b.role && a.id == b.id && a.anchors == b.anchors && a.first_ad_id == b.first_ad_id &&
@@ -91,20 +95,27 @@ void LocoAlgorithm::update_config(const AppConfig& config) {
 }
 
 void LocoAlgorithm::request_serve(const float position_m[3]) {
-  for (int i = 0; i < 3; ++i) requested_position_m_[i] = position_m[i];
-  request_.store(1, std::memory_order_release);
+  MailMessage<3> m;
+  m.kind = kRequestServe;
+  for (int i = 0; i < 3; ++i) m.value[i] = position_m[i];
+  requests_.post(m);
 }
 
-void LocoAlgorithm::request_stop() { request_.store(2, std::memory_order_release); }
+void LocoAlgorithm::request_stop() {
+  MailMessage<3> m;
+  m.kind = kRequestStop;
+  requests_.post(m);
+}
 
 void LocoAlgorithm::take_requests() {
-  const uint8_t r = request_.exchange(0, std::memory_order_acquire);
-  if (r == 0 || ad_ == nullptr) return;
-  if (r == 2) {
+  MailMessage<3> r;
+  if (!requests_.take(&r) || ad_ == nullptr) return;
+  if (r.kind == kRequestStop) {
     if (ad_->running()) ad_->stop(radio_);
     return;
   }
-  ad_->set_position(requested_position_m_);  // a serving AD announces the new one from its next poll
+  if (r.kind != kRequestServe) return;
+  ad_->set_position(r.value);  // a serving AD announces the new one from its next poll
   if (!ad_->running()) arm(ad_->start(radio_));
 }
 

@@ -26,6 +26,7 @@
 #include "core/uwb/ranging/twr_responder.hpp"
 #include "core/uwb/ranging/twr_types.hpp"
 #include "dw1000_radio.hpp"
+#include "mailbox.hpp"
 
 namespace landloc::cf {
 
@@ -146,11 +147,10 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   bool deadline_armed_ = false;
   uint64_t deadline_us_ = 0;
   uint8_t md_count_param_ = 0;  // the MD count of the parameters last seen
-  // Requests from the app task: the position is written before the flag is released.
-  std::atomic<uint8_t> request_{0};  // 0 none, 1 serve, 2 stop
+  // Requests from the app task, each handed over whole (kind 1 serve at value[0..2], 2 stop).
+  Mailbox<3> requests_{};
   std::atomic<bool> serving_{false};
   std::atomic<bool> converged_{false};
-  float requested_position_m_[3] = {0.0f, 0.0f, 0.0f};
   AlgorithmCounters counters_{};
   uint32_t ranges_ok_ = 0;
   uint32_t ranges_failed_ = 0;

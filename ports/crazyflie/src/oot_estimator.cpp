@@ -74,12 +74,7 @@ void OotEstimator::process(const measurement_t& m, uint32_t t_us) {
       break;
     }
     case MeasurementTypeFlow: {
-      est::FlowMeasurement f;
-      f.dpixel_x = m.data.flow.dpixelx * kFlowResolution;
-      f.dpixel_y = m.data.flow.dpixely * kFlowResolution;
-      f.dt_s = m.data.flow.dt;
-      f.std_px = m.data.flow.stdDevX * kFlowResolution;
-      estimator_->add_flow(f, t_us);
+      estimator_->add_flow(flow_from(m.data.flow), t_us);
       ++counters_.flow;
       break;
     }
@@ -108,7 +103,8 @@ void OotEstimator::process(const measurement_t& m, uint32_t t_us) {
 void OotEstimator::run_once(uint32_t t_us, bool flying) {
   if (!initialized()) return;
   measurement_t m;
-  while (estimatorDequeue(&m)) process(m, t_us);
+  clock_.begin_drain(t_us);
+  while (estimatorDequeue(&m)) process(m, m.type == MeasurementTypeAcceleration ? clock_.stamp_imu() : clock_.stamp_other());
   if (!flying) {
     // Motors off on the floor: nothing else holds the velocity (no flow below 0.1 m), see
     // Estimator::add_at_rest.
@@ -149,6 +145,33 @@ bool OotEstimator::read(state_t* out) {
   return have_read_;
 }
 
+est::FlowMeasurement flow_from(const flowMeasurement_t& m) {
+  est::FlowMeasurement f;
+  f.dpixel_x = m.dpixelx * kFlowResolution;
+  f.dpixel_y = m.dpixely * kFlowResolution;
+  f.dt_s = m.dt;
+  f.std_px = m.stdDevX * kFlowResolution;
+  f.std_y_px = m.stdDevY * kFlowResolution;
+  return f;
+}
+
+void QueueClock::begin_drain(uint32_t now_us) {
+  now_us_ = now_us;
+  if (!started_) {
+    t_us_ = now_us - kImuPeriodUs;  // the first sample is stamped at the first drain
+    started_ = true;
+  }
+  // Wrap-safe: a clock left behind by a gap (no IMU) moves up to the oldest a queue can hold.
+  if (static_cast<int32_t>(now_us - t_us_) > static_cast<int32_t>(kMaxQueueAgeUs)) t_us_ = now_us - kMaxQueueAgeUs;
+}
+
+uint32_t QueueClock::stamp_imu() {
+  const uint32_t next = t_us_ + kImuPeriodUs;
+  // Within half a period of the drain (or after it): the sample of this tick, stamped with the drain.
+  t_us_ = static_cast<int32_t>(now_us_ - next) < static_cast<int32_t>(kImuPeriodUs / 2) ? now_us_ : next;
+  return t_us_;
+}
+
 OotConfig oot_config_from(const landloc_params_t& p) {
   OotConfig c;
   c.start_m[0] = p.startX;
@@ -165,10 +188,14 @@ namespace {
 OotEstimator g_oot;  // constant-initialized: no global constructor
 bool g_task_created = false;
 std::atomic<uint8_t> g_reset_requested{0};
-// kalmanTask's priority (config.h KALMAN_TASK_PRI 2) and more than its stack (3 × 150 words):
-// core's Joseph-form update keeps a few 9 × 9 float temporaries on the stack.
+// kalmanTask's priority (config.h KALMAN_TASK_PRI 2). The stack is sized from the measured
+// deepest chain (ctest crazyflie_port_stack_budget, arm-none-eabi-gcc 12 -Os): 5 456 B through
+// the bias-state filter's prediction (EkfT<20>::predict 3 328 B + bound_covariance 1 688 B;
+// counted although the port runs without bias states, since its code is linked) + 256 B for
+// the FPU exception frame and margin = 5 712 B → 1 450 words. It comes from FreeRTOS's heap
+// (FREERTOS_HEAP_SIZE 30 000 B); a failed creation is said on the console and fails the self-test.
 constexpr UBaseType_t kOotTaskPriority = 2;
-constexpr uint16_t kOotStackWords = 600;
+constexpr uint16_t kOotStackWords = 1450;
 
 void oot_task(void*) {
   systemWaitStart();
@@ -189,7 +216,12 @@ void estimatorOutOfTreeInit(void) {
   if (!g_task_created) {
     // First call (stateEstimatorInit at start-up): the task is not running yet.
     g_oot.init(oot_config_from(landlocParams));
-    g_task_created = xTaskCreate(oot_task, "LANDLOC-EKF", kOotStackWords, nullptr, kOotTaskPriority, nullptr) != 0;
+    // pdPASS (1) or errCOULD_NOT_ALLOCATE_REQUIRED_MEMORY (-1): only the first is a task.
+    g_task_created = xTaskCreate(oot_task, "LANDLOC-EKF", kOotStackWords, nullptr, kOotTaskPriority, nullptr) == pdPASS;
+    if (!g_task_created) {
+      consolePrintf("LANDLOC: FAILED to create the estimator task (%u words): estimator self-test fails\n",
+                    static_cast<unsigned>(kOotStackWords));
+    }
   } else {
     g_reset_requested.store(1);  // a switch back to this estimator: the task rebuilds it
   }

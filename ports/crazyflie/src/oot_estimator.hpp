@@ -53,6 +53,35 @@ void externalize_state(const est::NavState& x, const Eigen::Vector3f& velocity_w
                        state_t* out);
 
 OotConfig oot_config_from(const landloc_params_t& p);
+
+// The Flow deck's measurement in core's units: counts and σ scaled by FLOW_RESOLUTION, each axis
+// with its own σ (mm_flow.c uses stdDevX for x and stdDevY for y).
+est::FlowMeasurement flow_from(const flowMeasurement_t& m);
+
+// A time for each measurement of one drain of the firmware's queue. The queue carries none for
+// the IMU (gyroscope/accelerationMeasurement_t have no timestamp), but the sensor task queues
+// one IMU sample per ms (sensors_bmi088_bmp3xx.c SENSORS_READ_RATE_HZ 1000), in order with the
+// other sensors; so each accelerometer sample is stamped 1 ms after the previous one (the drain's
+// time once that is less than half a period away), never later than the drain and never
+// earlier than the oldest a full queue can hold (20
+// entries, estimator.c MEASUREMENTS_QUEUE_SIZE: 10 IMU samples, 10 ms), and every other
+// measurement takes the time of the IMU sample queued before it. Stamping the whole batch with
+// the drain's time instead (as before) dated a batch that waited behind a higher-priority task
+// up to 10 ms late.
+class QueueClock {
+ public:
+  static constexpr uint32_t kImuPeriodUs = 1000;
+  static constexpr uint32_t kMaxQueueAgeUs = 10000;
+
+  void begin_drain(uint32_t now_us);
+  uint32_t stamp_imu();         // an accelerometer sample (the end of an IMU sample)
+  uint32_t stamp_other() const { return t_us_; }
+
+ private:
+  uint32_t now_us_ = 0;
+  uint32_t t_us_ = 0;
+  bool started_ = false;
+};
 #if defined(CONFIG_ESTIMATOR_OOT)
 class OotEstimator;
 OotEstimator& oot_estimator();  // the instance the firmware hooks use
@@ -66,9 +95,10 @@ class OotEstimator {
   void init(const OotConfig& config);
   bool initialized() const { return estimator_ != nullptr; }
 
-  // One measurement from the queue, at `t_us` (the time it is taken out, as kalmanTask does).
+  // One measurement from the queue, stamped `t_us`.
   void process(const measurement_t& m, uint32_t t_us);
-  // The task's step: drain the queue, a zero-velocity update when not flying, publish.
+  // The task's step: drain the queue (each measurement stamped by QueueClock), a zero-velocity
+  // update when not flying, publish.
   void run_once(uint32_t t_us, bool flying);
   // The stabilizer's copy of the last published state (false before the first).
   bool read(state_t* out);
@@ -91,6 +121,7 @@ class OotEstimator {
   state_t last_read_{};
   bool have_read_ = false;
   OotCounters counters_{};
+  QueueClock clock_{};
 };
 
 }  // namespace landloc::cf

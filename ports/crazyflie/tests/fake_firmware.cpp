@@ -2,6 +2,7 @@
 #include "fake_firmware.hpp"
 
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <cstring>
 
@@ -12,6 +13,9 @@ double now_s = 1.0;
 std::vector<distanceMeasurement_t> distances;
 std::vector<std::string> commander;
 TaskFunction_t created_task = nullptr;
+BaseType_t task_create_result = pdPASS;
+uint16_t created_stack_words = 0;
+std::vector<std::string> console;
 std::deque<measurement_t> queue;
 bool flying = false;
 float estimate_m[3] = {0.0f, 0.0f, 0.0f};
@@ -36,6 +40,9 @@ void reset() {
   distances.clear();
   commander.clear();
   created_task = nullptr;
+  task_create_result = pdPASS;
+  created_stack_words = 0;
+  console.clear();
   queue.clear();
   flying = false;
   for (float& e : estimate_m) e = 0.0f;
@@ -77,10 +84,22 @@ extern "C" {
 landloc_params_t landlocParams = {};
 uwbAlgorithm_t uwbTwrTagAlgorithm = {};
 
-BaseType_t xTaskCreate(TaskFunction_t pxTaskCode, const char* const, const uint16_t, void* const, UBaseType_t,
+BaseType_t xTaskCreate(TaskFunction_t pxTaskCode, const char* const, const uint16_t words, void* const, UBaseType_t,
                        TaskHandle_t* const) {
+  if (fake::task_create_result != pdPASS) return fake::task_create_result;
   fake::created_task = pxTaskCode;
-  return 1;
+  fake::created_stack_words = words;
+  return pdPASS;
+}
+int consolePutchar(int ch) { return ch; }
+int eprintf(putc_t, const char* fmt, ...) {
+  char buf[256];
+  va_list ap;
+  va_start(ap, fmt);
+  const int n = std::vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  fake::console.emplace_back(buf);
+  return n;
 }
 void vTaskDelay(const TickType_t) {}
 void systemWaitStart(void) {}

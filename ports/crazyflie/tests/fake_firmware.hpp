@@ -49,6 +49,9 @@ double time_of_ticks(const dwDevice_t& dev, uint64_t ticks);  // the global time
 extern std::vector<distanceMeasurement_t> distances;
 extern std::vector<std::string> commander;
 extern TaskFunction_t created_task;
+extern uint16_t created_stack_words;     // the last created task's stack depth (words)
+extern BaseType_t task_create_result;    // what xTaskCreate returns (pdPASS, or -1: out of heap)
+extern std::vector<std::string> console;  // consolePrintf output, one entry per call
 extern std::deque<measurement_t> queue;  // the firmware's measurement queue (estimatorEnqueue → estimatorDequeue)
 extern bool flying;                      // supervisorIsFlying()
 extern float estimate_m[3];              // logGetFloat of stateEstimate.x/y/z

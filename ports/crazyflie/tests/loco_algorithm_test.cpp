@@ -537,6 +537,28 @@ TEST(AppGlueTest, AppInitTakesTheDecksTwrSlotAndStartsItsTask) {
   EXPECT_LE(wait, 10u);
 }
 
+TEST(AppGlueTest, TheAppTaskGetsTheFragmentsStackSize) {
+  fake::reset();
+  appInit();
+  EXPECT_EQ(fake::created_stack_words, CONFIG_APP_STACKSIZE);  // app-config-oot, as autoconf.h has it
+}
+
+TEST(AppGlueTest, AFailedAppTaskIsSaidOnTheConsoleAndTheDeckReportsRangingNotOk) {
+  fake::reset();
+  fake::task_create_result = -1;  // errCOULD_NOT_ALLOCATE_REQUIRED_MEMORY
+  appInit();
+  ASSERT_EQ(fake::console.size(), 1u);
+  EXPECT_NE(fake::console[0].find("FAILED to create the app task"), std::string::npos) << fake::console[0];
+  dwDevice_t dev;
+  uwbTwrTagAlgorithm.init(&dev);
+  EXPECT_FALSE(uwbTwrTagAlgorithm.isRangingOk());
+  fake::reset();
+  appInit();
+  EXPECT_TRUE(fake::console.empty());
+  uwbTwrTagAlgorithm.init(&dev);
+  EXPECT_TRUE(uwbTwrTagAlgorithm.isRangingOk());
+}
+
 TEST(AppGlueTest, TheAppStepFliesAnAdThroughTheCommanderAndServesWithTheEstimatorsPosition) {
   fake::reset();
   landlocParams.role = 1;

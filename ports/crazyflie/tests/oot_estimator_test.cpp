@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "core/estimation/ekf/mm_flow.hpp"
 #include "fake_firmware.hpp"
 
 namespace landloc::cf {
@@ -168,6 +169,56 @@ TEST_F(OotEstimatorTest, StateTFollowsTheStockEkfsConventions) {
   externalize_state(level, Eigen::Vector3f::Zero(), acc_g, &s);
   EXPECT_FLOAT_EQ(s.acc.z, 0.0f);
   EXPECT_FLOAT_EQ(s.attitude.pitch, 0.0f);
+}
+
+// A batch that waited 5 ms (the task was held up): its IMU samples are stamped 1 ms apart up to
+// the drain, and what follows an IMU sample takes its time; the next batch goes on from there.
+TEST_F(OotEstimatorTest, EachDrainedMeasurementGetsTheTimeOfItsPlaceInTheQueue) {
+  QueueClock c;
+  c.begin_drain(100000);
+  EXPECT_EQ(c.stamp_imu(), 100000u);  // the first sample: the first drain
+  c.begin_drain(105000);              // five samples queued meanwhile
+  EXPECT_EQ(c.stamp_imu(), 101000u);
+  EXPECT_EQ(c.stamp_other(), 101000u);  // e.g. a range queued after the first of them
+  EXPECT_EQ(c.stamp_imu(), 102000u);
+  EXPECT_EQ(c.stamp_imu(), 103000u);
+  EXPECT_EQ(c.stamp_imu(), 104000u);
+  EXPECT_EQ(c.stamp_imu(), 105000u);
+  EXPECT_EQ(c.stamp_imu(), 105000u);  // a sixth: never after the drain
+  c.begin_drain(106010);              // 1 kHz with a few µs of jitter: the drain's time
+  EXPECT_EQ(c.stamp_imu(), 106010u);
+  c.begin_drain(200000);              // no IMU for 94 ms: no older than a full queue can be
+  EXPECT_EQ(c.stamp_other(), 200000u - QueueClock::kMaxQueueAgeUs);
+  EXPECT_EQ(c.stamp_imu(), 200000u - QueueClock::kMaxQueueAgeUs + QueueClock::kImuPeriodUs);
+}
+
+TEST_F(OotEstimatorTest, FlowKeepsItsOwnSigmaPerAxisAsMmFlowDoes) {
+  flowMeasurement_t f{};
+  f.dpixelx = 10.0f;
+  f.dpixely = -20.0f;
+  f.stdDevX = 2.0f;
+  f.stdDevY = 5.0f;
+  f.dt = 0.01f;
+  const est::FlowMeasurement m = flow_from(f);
+  EXPECT_FLOAT_EQ(m.dpixel_x, 1.0f);
+  EXPECT_FLOAT_EQ(m.dpixel_y, -2.0f);
+  EXPECT_FLOAT_EQ(m.std_px, 0.2f);
+  EXPECT_FLOAT_EQ(m.std_y_px, 0.5f);
+  est::NavState x;
+  x.position.z() = 0.5f;
+  const Eigen::Vector3f gyro = Eigen::Vector3f::Zero();
+  EXPECT_FLOAT_EQ(est::flow_model(x, m, gyro, 0).variance, 0.2f * 0.2f);
+  EXPECT_FLOAT_EQ(est::flow_model(x, m, gyro, 1).variance, 0.5f * 0.5f);
+}
+
+// Before the HooksInit test: the hooks' task flag is per process (ctest runs each test alone).
+TEST_F(OotEstimatorTest, AFailedTaskCreationFailsTheSelfTestAndSaysSo) {
+  fake::task_create_result = -1;  // errCOULD_NOT_ALLOCATE_REQUIRED_MEMORY
+  estimatorOutOfTreeInit();
+  EXPECT_FALSE(estimatorOutOfTreeTest());
+  ASSERT_EQ(fake::console.size(), 1u);
+  EXPECT_NE(fake::console[0].find("FAILED to create the estimator task"), std::string::npos) << fake::console[0];
+  // No task: the next init tries again (HooksInit… below then creates it).
 }
 
 TEST_F(OotEstimatorTest, HooksInitStartTheTaskAndTheStabilizerReadsThePublishedState) {

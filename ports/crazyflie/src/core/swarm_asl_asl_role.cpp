@@ -1,0 +1,3 @@
+// SPDX-License-Identifier: MIT
+// Compiles core/swarm/asl/asl_role.cpp into the firmware build (Kbuild cannot list objects outside the app).
+#include "core/swarm/asl/asl_role.cpp"
