@@ -112,6 +112,13 @@ async function runCase(browser, c) {
   s = await status(page);
   check(c.name, !s.playing, 'still playing after the second click');
 
+  // The same from the keyboard: space on the focused slider.
+  await page.focus('#time');
+  await page.keyboard.press('Space');
+  check(c.name, (await status(page)).playing, 'space did not start playing');
+  await page.keyboard.press('Space');
+  check(c.name, !(await status(page)).playing, 'a second space did not pause');
+
   // Follow the first drone: the camera goes with it.
   await page.select('#follow', '0');
   await nextFrames(page, 2);

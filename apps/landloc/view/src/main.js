@@ -95,7 +95,9 @@ function wireControls() {
     box.addEventListener('change', () => { state.view.show[key] = box.checked; });
   }
   window.addEventListener('keydown', (e) => {
-    if (e.target instanceof HTMLSelectElement) return;
+    // Selects, buttons and checkboxes keep their own keys (space would otherwise act twice).
+    const t = e.target;
+    if (t instanceof HTMLSelectElement || t instanceof HTMLButtonElement || (t instanceof HTMLInputElement && t.type === 'checkbox')) return;
     if (e.code === 'Space') {
       setPlaying(!state.playing);
       e.preventDefault();
@@ -212,8 +214,14 @@ function start() {
     div.textContent = line;
     metrics.appendChild(div);
   }
-  if (!m.ranges) document.querySelector('.key.range').parentElement.hidden = true;
-  if (!m.drones.some((d) => d.setpoint)) document.querySelector('.key.cube').parentElement.hidden = true;
+  if (!m.ranges) {  // a replay: no ranges.csv
+    document.querySelector('.key.range').parentElement.hidden = true;
+    document.getElementById('show-ranges').parentElement.hidden = true;
+  }
+  if (!m.drones.some((d) => d.setpoint)) {
+    document.querySelector('.key.cube').parentElement.hidden = true;
+    document.getElementById('show-setpoint').parentElement.hidden = true;
+  }
   if (!m.anchors.some((a) => a.landed) || m.summary.system === 'lps') {
     // Fixed or surveyed anchors: one position, the one the estimator uses.
     document.querySelector('.key.cone').parentElement.hidden = !m.anchors.some((a) => a.landed);
