@@ -104,6 +104,9 @@ async function runCase(browser, c) {
   check(c.name, coloured > 100, `only ${coloured} coloured pixels in the middle of the screenshot: the scene did not render`);
 
   // Play, then pause: time runs, then stops.
+  await page.select('#speed', '10');
+  check(c.name, (await status(page)).speed === 10, 'the speed select did not set 10x');
+  await page.select('#speed', '1');  // at 10x the run would end (and pause by itself) between the clicks below
   const before = s.time;
   await page.click('#play');
   await page.waitForFunction((t) => window.landlocView.time > t + 0.05, { timeout: 60000, polling: 50 }, before);
