@@ -158,9 +158,10 @@ int main(int argc, char** argv) {
     // The ideal-landing twin is not flown above 64 MDs (it would double the bench's longest run): "—", not nan.
     char ideal[16] = "—";
     if (std::isfinite(ideal_l_rmse[k])) std::snprintf(ideal, sizeof ideal, "%.1f", ideal_l_rmse[k] * 1e2);
-    std::printf("%5d %9.1f %9.2f %9.1f %8.1f %8.1f %11.1f %10.1f %10.1f %10.1f %10s%s%s\n", r.mission_drones, r.sim_s,
+    const int ideal_width = std::isfinite(ideal_l_rmse[k]) ? 10 : 12;  // "—" is 3 bytes, 1 column
+    std::printf("%5d %9.1f %9.2f %9.1f %8.1f %8.1f %11.1f %10.1f %10.1f %10.1f %*s%s%s\n", r.mission_drones, r.sim_s,
                 r.wall_s, x, xc, r.round_period_s * 1e3, r.update_rate_hz, r.l_rmse_m * 1e2, r.worst_md_l_rmse_m * 1e2,
-                r.range_error_rms_m * 1e2, ideal, r.error.empty() ? "" : "  ", r.error.c_str());
+                r.range_error_rms_m * 1e2, ideal_width, ideal, r.error.empty() ? "" : "  ", r.error.c_str());
     if (r.mission_drones >= 16) {
       realtime["md_" + std::to_string(r.mission_drones)] = x;
       realtime_cpu["md_" + std::to_string(r.mission_drones)] = xc;
