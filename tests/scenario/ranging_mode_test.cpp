@@ -3,6 +3,7 @@
 // Short circles (8 s) and one seed keep the suite fast; the figures come from `landloc scale`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/mission.hpp"
@@ -58,6 +59,40 @@ TEST(RangingMode, TdoaMissionSurvivesADeadAnchor) {
   const MissionResult r = run_mission(c);
   ASSERT_TRUE(r.error.empty()) << r.error;
   EXPECT_LT(l_rmse(r), 0.5);
+}
+
+double worst_error(const MissionResult& r) {
+  double worst = 0;
+  for (const auto& md : r.mds) {
+    for (const auto& x : md.log) {
+      if (x.t_s >= md.eval_from_s && x.t_s <= md.eval_to_s) worst = std::max(worst, (x.estimate - x.truth).norm());
+    }
+  }
+  return worst;
+}
+
+// The fault scenarios of issue 7 in tdoa mode (item 8): each completes and no estimate diverges.
+TEST(RangingMode, TdoaMissionsUnderFaultsDoNotDiverge) {
+  for (int k = 0; k < 4; ++k) {
+    MissionConfig c;
+    c.system = System::AutomaticLanding;
+    c.mission_drones = 4;
+    c.seed = 7;
+    c.circle_duration_s = 8.0;
+    c.ranging.mode = RangingMode::Tdoa;
+    const char* what = "";
+    switch (k) {
+      case 0: c.channel.packet_loss = 0.3; what = "30 % loss"; break;
+      case 1: c.faults.foreign_frames_hz = 1000.0; what = "foreign frames 1 kHz"; break;
+      case 2: c.faults.crystal_ppm_max = 40.0; what = "±40 ppm"; break;
+      case 3: c.faults.late_md_join_s = 4.0; what = "late MD"; break;
+    }
+    const MissionResult r = run_mission(c);
+    ASSERT_TRUE(r.error.empty()) << what << ": " << r.error;
+    EXPECT_LT(worst_error(r), 0.7) << what;
+    EXPECT_LT(l_rmse(r), 0.35) << what;
+    for (const auto& md : r.mds) EXPECT_GT(md.tdoas, 1000u) << what;
+  }
 }
 
 TEST(RangingMode, BroadcastTwrIsRefusedByName) {

@@ -4,6 +4,7 @@
 #include "core/swarm/role_clock.hpp"
 #include "core/uwb/device_time.hpp"
 #include "core/uwb/frame.hpp"
+#include "core/uwb/ranging/twr_payloads.hpp"
 
 namespace landloc::swarm {
 namespace {
@@ -16,7 +17,12 @@ constexpr uint64_t kTxWatchdogUs = 2000;
 BeaconAnchorRole::BeaconAnchorRole(const BeaconAnchorConfig& config)
     : config_(config), ranger_(BeaconRangerConfig{static_cast<uint8_t>(config.first_ad_id + config.index)}) {}
 
-void BeaconAnchorRole::set_position(const float position_m[3]) { position_to_mm(position_m, position_mm_); }
+bool BeaconAnchorRole::set_position(const float position_m[3]) {
+  int16_t mm[3];
+  if (!uwb::position_to_mm(position_m, mm)) return false;
+  for (int k = 0; k < 3; ++k) position_mm_[k] = mm[k];
+  return true;
+}
 
 bool BeaconAnchorRole::listen(uwb::Radio& radio) {
   if (phase_ == Phase::Asleep) {

@@ -53,7 +53,8 @@ class BeaconAnchorRole final : public uwb::EventHandler {
  public:
   explicit BeaconAnchorRole(const BeaconAnchorConfig& config);
 
-  void set_position(const float position_m[3]);
+  // The position announced in every beacon; false (and unchanged) beyond ±32.767 m or not finite.
+  bool set_position(const float position_m[3]);
   void set_observer(BeaconRangeObserver* observer) { observer_ = observer; }
 
   // Start beaconing (after landing); returns the timeout to arm.

@@ -88,15 +88,6 @@ BeaconDecodeStatus decode_beacon(const uint8_t* data, size_t frame_length, uint8
   return BeaconDecodeStatus::Ok;
 }
 
-void position_to_mm(const float position_m[3], int16_t out_mm[3]) {
-  for (int k = 0; k < 3; ++k) {
-    float mm = position_m[k] * 1000.0f;
-    if (mm > 32767.0f) mm = 32767.0f;
-    if (mm < -32767.0f) mm = -32767.0f;
-    out_mm[k] = static_cast<int16_t>(mm >= 0.0f ? mm + 0.5f : mm - 0.5f);
-  }
-}
-
 void position_from_mm(const int16_t position_mm[3], float out_m[3]) {
   for (int k = 0; k < 3; ++k) out_m[k] = static_cast<float>(position_mm[k]) * 0.001f;
 }

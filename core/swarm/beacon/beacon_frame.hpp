@@ -62,8 +62,7 @@ size_t encode_beacon(const Beacon& beacon, uint8_t src_id, uint8_t* out, size_t 
 // frame_length − 2 bytes. `src_id` receives the sender's id.
 BeaconDecodeStatus decode_beacon(const uint8_t* data, size_t frame_length, uint8_t* src_id, Beacon* out);
 
-// Position ↔ int16 millimetres (saturating at ±32.767 m), as the USL carries coordinates.
-void position_to_mm(const float position_m[3], int16_t out_mm[3]);
+// The int16-millimetre position field back to metres (uwb::position_to_mm, twr_payloads.hpp, fills it).
 void position_from_mm(const int16_t position_mm[3], float out_m[3]);
 
 }  // namespace landloc::swarm

@@ -10,6 +10,10 @@
 //   frame_decode     the same frame from an RX buffer (17 bytes + FCS): header, then payload
 //   ds_twr_tof       asymmetric DS-TWR ToF from four intervals (ds_twr_tof_ticks)
 //   ds_twr_ratio_tof MILUV's double-response form (ds_twr_ratio_tof_ticks)
+//   beacon_encode    a 4-AD beacon (3 entries, 34-byte payload) into a TX buffer
+//   beacon_decode    the same beacon from an RX buffer
+//   beacon_range     BeaconRanger::on_beacon closing a DS-TWR from three beacons (5 m)
+//   beacon_tdoa      BeaconTdoa::on_beacon forming one TDoA (clock ratio update included)
 // The EKF (predict, range/flow/ToF updates) and MDS (4, 8, 16 anchors) are added the same way:
 // a context, an operation and one measure() call each, under the keys of bench/results.json's
 // "mcu_instructions" (ekf_predict, ekf_update_range, …, mds_16).
@@ -22,6 +26,10 @@
 #include "core/estimation/ekf/mm_range.hpp"
 #include "core/estimation/ekf/mm_tof.hpp"
 #include "core/estimation/mds/classical_mds.hpp"
+#include "core/swarm/beacon/beacon_frame.hpp"
+#include "core/swarm/beacon/beacon_ranging.hpp"
+#include "core/swarm/beacon/beacon_tdoa.hpp"
+#include "core/uwb/device_time.hpp"
 #include "core/uwb/frame.hpp"
 #include "core/uwb/ranging/ds_twr.hpp"
 #include "core/uwb/ranging/twr_payloads.hpp"
@@ -84,6 +92,23 @@ struct EkfBiasCase {
   landloc::est::RangeMeasurement range;
   landloc::est::SourceStatus status;
   int fused = 0;
+};
+
+// Two ADs 5 m apart (ToF 1066 ticks), equal crystals, clocks 5·10^11 ticks apart; A beacons at
+// 0 and 10 ms, B at 0.5 ms. B's ranger has heard A's first beacon and sent its own.
+struct BeaconCase {
+  landloc::swarm::Beacon a1, b1, a2, decoded;
+  uint8_t wire[kMaxFrameLength];
+  size_t wire_length;
+  uint8_t src;
+  landloc::swarm::BeaconDecodeStatus status;
+  landloc::swarm::BeaconRanger ranger{landloc::swarm::BeaconRangerConfig{1}};
+  landloc::swarm::BeaconRange range;
+  uint64_t rx_a2 = 0;
+  bool closed = false;
+  landloc::swarm::BeaconTdoa tdoa{landloc::swarm::BeaconTdoaConfig{}};
+  landloc::est::TdoaMeasurement m;
+  bool formed = false;
 };
 
 struct MdsCase {
@@ -149,6 +174,59 @@ int landloc_run_checks(Report& r) {
   for (TofCase& t : tof_cases) {
     measure(r, t.key, t.operation, &t);
     r.check(t.ok && t.tof_ticks > t.expected_ticks - 1.0f && t.tof_ticks < t.expected_ticks + 1.0f, t.key);
+  }
+
+  {
+    using namespace landloc::swarm;
+    static BeaconCase bc;  // static storage: two rangers' tables, kept off the small stack
+    constexpr uint64_t kA = 1000000000ull, kB = 500000000000ull, kTof = 1066, kSlot = 31948800ull, kCycle = 638976000ull;
+    const float pos_a[3] = {-2.0f, 2.0f, 0.03f}, pos_b[3] = {2.0f, -1.0f, 0.03f};  // 5 m apart
+    bc.a1.seq = 7;
+    bc.a1.tx_timestamp = kA;
+    landloc::uwb::position_to_mm(pos_a, bc.a1.position_mm);
+    bc.ranger.on_beacon(0, bc.a1, kB + kTof, nullptr);
+    landloc::uwb::position_to_mm(pos_b, bc.b1.position_mm);
+    bc.ranger.prepare(5, kB + kSlot, &bc.b1);
+    bc.a2 = bc.a1;
+    bc.a2.seq = 8;
+    bc.a2.tx_timestamp = kA + kCycle;
+    bc.a2.entry_count = 3;
+    for (uint8_t i = 0; i < 3; ++i) bc.a2.entries[i] = {static_cast<uint8_t>(i + 1), static_cast<uint8_t>(5 + i), kA + kSlot + kTof};
+    bc.rx_a2 = kB + kCycle + kTof;
+    measure(r, "beacon_encode", [](void* c) {
+      BeaconCase& x = as<BeaconCase>(c);
+      x.wire_length = encode_beacon(x.a2, 0, x.wire, sizeof x.wire);
+    }, &bc);
+    r.check(bc.wire_length == kHeaderLength + beacon_payload_length(3), "beacon_encode wrote a 3-entry beacon");
+    bc.wire_length += kFcsLength;
+    measure(r, "beacon_decode", [](void* c) {
+      BeaconCase& x = as<BeaconCase>(c);
+      x.status = decode_beacon(x.wire, x.wire_length, &x.src, &x.decoded);
+    }, &bc);
+    r.check(bc.status == BeaconDecodeStatus::Ok && bc.decoded.entries[0].rx_timestamp == bc.a2.entries[0].rx_timestamp,
+            "beacon_decode got the beacon back");
+    measure(r, "beacon_range", [](void* c) {
+      BeaconCase& x = as<BeaconCase>(c);
+      x.closed = x.ranger.on_beacon(0, x.a2, x.rx_a2, &x.range);
+    }, &bc);
+    r.check(bc.closed && bc.range.distance_m > 4.99f && bc.range.distance_m < 5.01f, "beacon_range closed at 5 m");
+    // The MD (clock = true time + kM) hears B's previous beacon, A's, then B's naming A's.
+    constexpr uint64_t kM = 2000000000ull;
+    Beacon b0 = bc.b1, b = bc.b1;
+    b0.tx_timestamp = kB + kSlot - kCycle;
+    b0.seq = 4;
+    b0.entry_count = 0;
+    b.entry_count = 1;
+    b.entries[0] = {0, 7, kB + kTof};
+    bc.tdoa.on_beacon(1, b0, kM + kSlot - kCycle + 2000, nullptr);
+    bc.tdoa.on_beacon(0, bc.a1, kM + 1500, nullptr);
+    bc.b1 = b;
+    measure(r, "beacon_tdoa", [](void* c) {
+      BeaconCase& x = as<BeaconCase>(c);
+      x.formed = x.tdoa.on_beacon(1, x.b1, kM + kSlot + 2000, &x.m);
+    }, &bc);
+    // The MD is 1500 ticks from A's and 2000 from B's signal path: Δd = 500 ticks ≈ 2.34 m.
+    r.check(bc.formed && std::fabs(bc.m.distance_diff_m - 500.0f * kMetresPerTickF) < 0.01f, "beacon_tdoa formed the TDoA");
   }
 
   using namespace landloc::est;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/uwb/device_time.hpp"
+#include "core/uwb/ranging/twr_payloads.hpp"
 
 namespace landloc::swarm {
 namespace {
@@ -13,7 +14,7 @@ Beacon full_beacon(uint8_t entries) {
   b.seq = 250;
   b.tx_timestamp = uwb::kDeviceTimeMask - 3;  // just before the 40-bit wrap
   const float p[3] = {-2.0f, 1.9994f, 0.031f};
-  position_to_mm(p, b.position_mm);
+  uwb::position_to_mm(p, b.position_mm);
   b.entry_count = entries;
   for (uint8_t i = 0; i < entries; ++i) {
     b.entries[i].peer_id = static_cast<uint8_t>(i + 1);
@@ -53,16 +54,15 @@ TEST(BeaconFrame, RoundTripsAsAUslFrame) {
   EXPECT_EQ(beacon_payload_length(kMaxBeaconPeers), 118u);  // fits the USL's 121
 }
 
-TEST(BeaconFrame, PositionsAreMillimetresAndSaturate) {
+TEST(BeaconFrame, PositionsTravelAsMillimetres) {
   int16_t mm[3];
-  const float p[3] = {1.2345f, -0.0004f, 40.0f};
-  position_to_mm(p, mm);
-  EXPECT_EQ(mm[0], 1235);
-  EXPECT_EQ(mm[1], 0);
-  EXPECT_EQ(mm[2], 32767);
+  const float p[3] = {1.2345f, -0.0004f, -32.7f};
+  ASSERT_TRUE(uwb::position_to_mm(p, mm));
   float back[3];
   position_from_mm(mm, back);
   EXPECT_NEAR(back[0], 1.235f, 1e-6f);
+  EXPECT_EQ(back[1], 0.0f);
+  EXPECT_NEAR(back[2], -32.7f, 1e-4f);
 }
 
 TEST(BeaconFrame, MalformedBeaconsAreRejectedByName) {

@@ -10,6 +10,7 @@
 
 #include "core/swarm/beacon/beacon_ranging.hpp"
 #include "core/uwb/device_time.hpp"
+#include "core/uwb/ranging/twr_payloads.hpp"
 
 namespace landloc::swarm {
 namespace {
@@ -46,7 +47,7 @@ struct World {
               bool md_hears = true) {
     Beacon b;
     const float p[3] = {static_cast<float>(ad_pos[i].x()), static_cast<float>(ad_pos[i].y()), static_cast<float>(ad_pos[i].z())};
-    position_to_mm(p, b.position_mm);
+    uwb::position_to_mm(p, b.position_mm);
     rangers[i].prepare(seq[i]++, ad_clock[i].ticks(t), &b);
     for (int j = 0; j < 4; ++j) {
       if (j != i) rangers[j].on_beacon(static_cast<uint8_t>(i), b, noisy(ad_clock[j].ticks(t + tof_s(ad_pos[i], ad_pos[j]))), nullptr);
