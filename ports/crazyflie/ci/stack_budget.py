@@ -28,18 +28,42 @@ MARGIN = 256  # ≥ the Cortex-M4 exception frame with FPU context (≈ 204 B) a
 FUNCTION_POINTERS = {
     "clock_": ["::clock_us()"],  # LocoAlgorithm's clock: app_main.cpp clock_us
 }
-# Functions outside the objects (firmware, libc, libm, libgcc): the stack they take, B. Each
-# is a leaf or near-leaf in crazyflie-firmware 2a18fc29 / newlib; figures from that tree's
-# -fstack-usage output where measured (README "Stack budget"), else a generous allowance.
-HERE = os.path.dirname(os.path.abspath(__file__))
-VIRTUAL_DECLARATION_DIRS = [os.path.join(HERE, "..", "..", "..", "core"), os.path.join(HERE, "..", "src")]
+# Functions outside the objects (firmware, libc, libm): the stack their whole chain takes, B.
+# From crazyflie-firmware 2a18fc29's own -fstack-usage (arm-none-eabi-gcc 12.2 -Os) summed along
+# their call chain, plus 64 B wherever FreeRTOS is called (its queue/semaphore functions: not
+# measured, an allowance); anything else: EXTERNAL_DEFAULT, an allowance.
 EXTERNAL_DEFAULT = 128
 EXTERNAL = {
     "memcpy": 16, "memset": 16, "memmove": 16, "memcmp": 16,
     "sqrtf": 16, "atan2f": 48, "asinf": 48, "acosf": 48, "atanf": 32, "sinf": 48, "cosf": 48,
     "expf": 48, "logf": 48, "powf": 64, "fabsf": 0, "floorf": 16, "ceilf": 16, "hypotf": 48,
     "fminf": 0, "fmaxf": 0,
+    # crtpCommanderHighLevelGoTo 32 → go_to 40 → plan_go_to 112 → plan_go_to_from 160 →
+    # piecewise_plan_7th_order_no_jerk 80, + the trajectory lock (FreeRTOS) 64 = 488.
+    "crtpCommanderHighLevelGoTo": 512, "crtpCommanderHighLevelTakeoff": 512, "crtpCommanderHighLevelLand": 512,
+    # eprintf 12 → evprintf 48 → itoa16 48 → consolePutchar 24 (+ FreeRTOS 64) = 196.
+    "eprintf": 256,
+    "logGetVarId": 96, "logGetFloat": 64, "usecTimestamp": 32, "supervisorIsFlying": 16,
+    "estimatorEnqueue": 96, "estimatorDequeue": 96,  # 16 / 8 + the queue (FreeRTOS)
 }
+# libdw1000 (b2142a0): its largest frame on the port's calls is 32 B (dwGetReceiveTimestamp 24 →
+# dwCorrectTimestamp 16); each reaches the SPI: dwSpiRead/Write 24 → locodeck.c spiRead/Write 32
+# → spiExchange 16 → the bus semaphores (FreeRTOS) 64 = 136; 40 + 136 → 176, rounded up.
+EXTERNAL_PREFIX = {"dw": 192}
+# Where virtual methods are declared (a call to one that nothing overrides reaches nothing).
+HERE = os.path.dirname(os.path.abspath(__file__))
+VIRTUAL_DECLARATION_DIRS = [os.path.join(HERE, "..", "..", "..", "core"), os.path.join(HERE, "..", "src")]
+
+
+def external_bytes(name):
+    base = name.split("(")[0]
+    if base in EXTERNAL:
+        return EXTERNAL[base]
+    for prefix, size in EXTERNAL_PREFIX.items():
+        if base.startswith(prefix):
+            return size
+    return EXTERNAL_DEFAULT
+
 
 node_re = re.compile(r'node: \{ title: "([^"]+)" label: "((?:[^"\\]|\\.)*)"')
 edge_re = re.compile(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"(?: label: "([^"]*)")?')
@@ -175,8 +199,7 @@ def main():
         on_path.add(f)
         own = frames.get(f)
         if own is None:
-            base = names.get(f, f).split("(")[0]
-            own = EXTERNAL.get(base, EXTERNAL_DEFAULT)
+            own = external_bytes(names.get(f, f))
         best, chain = 0, []
         for t in sorted(set(targets(f))):
             d, c = deepest(t)
@@ -203,7 +226,7 @@ def main():
         print(f"{'ok  ' if ok else 'FAIL'} {entry}: chain {depth} B + caller {caller} B + margin {MARGIN} B = {need} B "
               f"of {stack} B ({stack - need:+d} B)")
         for f in chain:
-            own = frames.get(f, EXTERNAL.get(names.get(f, f).split("(")[0], EXTERNAL_DEFAULT))
+            own = frames[f] if f in frames else external_bytes(names.get(f, f))
             print(f"       {own:5d} B  {names.get(f, f)[:150]}")
     for p in sorted(set(problems)):
         print(f"FAIL: {p}")

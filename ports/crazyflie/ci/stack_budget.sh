@@ -7,8 +7,8 @@
 #   - OOT estimator task: kOotStackWords (src/oot_estimator.cpp);
 #   - Loco deck task (locodeck.c uwbTask, LPS_DECK_STACKSIZE = 3 × configMINIMAL_STACK_SIZE =
 #     450 words in crazyflie-firmware 2a18fc29), running the port's init and onEvent below the
-#     deck's own frames (DECK_CALLER_BYTES: uwbTask → dwHandleInterrupt → the deck's callback,
-#     from that tree's -fstack-usage);
+#     deck's own frames: uwbTask 40 → dwHandleInterrupt 8 → rxCallback 8 = 56 B (that tree's
+#     -fstack-usage, arm-none-eabi-gcc 12.2 -Os);
 #   - app task: CONFIG_APP_STACKSIZE of the app-config fragment.
 # Exit 77 (skipped) without the cross compiler or python3.
 set -euo pipefail
@@ -21,7 +21,7 @@ words() { sed -n "s/.*$1 = \\([0-9][0-9]*\\);.*/\\1/p" "$2" | head -n 1; }
 oot_words=$(words kOotStackWords "$here/src/oot_estimator.cpp")
 app_words=$(sed -n 's/^CONFIG_APP_STACKSIZE=\([0-9][0-9]*\)$/\1/p' "$here/app-config-oot")
 deck_words=450
-DECK_CALLER_BYTES=${DECK_CALLER_BYTES:-160}
+DECK_CALLER_BYTES=56
 [[ -n "$oot_words" && -n "$app_words" ]] || { echo "FAIL: task stack sizes not found"; exit 1; }
 python3 "$here/ci/stack_budget.py" "$out/obj" "$out/landloc_cf.o" \
   "::oot_task(void*)=$((oot_words * 4))" \

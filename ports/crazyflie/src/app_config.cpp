@@ -25,6 +25,24 @@ AppConfig app_config_from(const landloc_params_t& p) {
   return c;
 }
 
+int config_refusals(const landloc_params_t& p, const char* out[kMaxRefusals]) {
+  int n = 0;
+  const auto say = [&](bool refused, const char* line) {
+    if (refused && n < kMaxRefusals) out[n++] = line;
+  };
+  const AppConfig c = app_config_from(p);
+  say(p.role > 1, "LANDLOC: role is neither 0 (MD) nor 1 (AD): runs as an MD");
+  say(p.id == uwb::kBroadcastId, "LANDLOC: id 255 is the broadcast id: runs as 254");
+  say(c.role == SwarmRole::AnchorDrone && c.id != p.id && p.id != uwb::kBroadcastId,
+      "LANDLOC: AD id is not one of firstAd .. firstAd+anchors-1: runs as AD0 (firstAd)");
+  say(p.anchors == 0 || p.anchors > swarm::kMaxAnchors, "LANDLOC: anchors outside 1..16: clamped");
+  say(p.mds == 0 || p.mds > 64, "LANDLOC: mds outside 1..64: clamped");
+  say(p.slotUs < kMinSlotUs, "LANDLOC: slotUs below 2500 us (one DS-TWR exchange): 2500");
+  say(!(p.stdDev > 0.0f), "LANDLOC: stdDev not > 0: 0.10 m");
+  say(!(p.height > 0.1f) || !(p.flyTime > 1.0f), "LANDLOC: height <= 0.1 m or flyTime <= 1 s: raised to 0.1 m / 1 s");
+  return n;
+}
+
 FlightPlan flight_plan_from(const landloc_params_t& p) {
   FlightPlan f;
   f.height_m = p.height > 0.1f ? p.height : 0.1f;

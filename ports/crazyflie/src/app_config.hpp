@@ -12,6 +12,12 @@ namespace landloc::cf {
 inline constexpr uint32_t kMinSlotUs = 2500;  // one DS-TWR 3-way exchange lasts ≈ 2 ms (reply 850 uus ×2 + frames)
 
 AppConfig app_config_from(const landloc_params_t& p);
+
+// What app_config_from / flight_plan_from replaced, one line each (at most kMaxRefusals), so
+// the drone says it on the console when its stack is (re)built instead of flying a silently
+// different configuration. Returns the count.
+inline constexpr int kMaxRefusals = 8;
+int config_refusals(const landloc_params_t& p, const char* out[kMaxRefusals]);
 FlightPlan flight_plan_from(const landloc_params_t& p);
 
 // The app task's 20 ms step (app_main.cpp), for the host tests: the role supervisor's inputs

@@ -102,6 +102,9 @@ void OotEstimator::process(const measurement_t& m, uint32_t t_us) {
 
 void OotEstimator::run_once(uint32_t t_us, bool flying) {
   if (!initialized()) return;
+  // The stock estimator hands supervisorIsFlying() to every prediction (estimator_kalman.c →
+  // kalmanCorePredict): thrust axis + drag while flying, the full accelerometer on the ground.
+  estimator_->set_flying(flying);
   measurement_t m;
   clock_.begin_drain(t_us);
   while (estimatorDequeue(&m)) process(m, m.type == MeasurementTypeAcceleration ? clock_.stamp_imu() : clock_.stamp_other());
@@ -189,13 +192,14 @@ OotEstimator g_oot;  // constant-initialized: no global constructor
 bool g_task_created = false;
 std::atomic<uint8_t> g_reset_requested{0};
 // kalmanTask's priority (config.h KALMAN_TASK_PRI 2). The stack is sized from the measured
-// deepest chain (ctest crazyflie_port_stack_budget, arm-none-eabi-gcc 12 -Os): 5 456 B through
-// the bias-state filter's prediction (EkfT<20>::predict 3 328 B + bound_covariance 1 688 B;
+// deepest chain (ctest crazyflie_port_stack_budget, arm-none-eabi-gcc 12 -Os): 5 496 B through
+// the bias-state filter's prediction (EkfT<20>::predict 3 336 B + bound_covariance 1 688 B;
 // counted although the port runs without bias states, since its code is linked) + 256 B for
-// the FPU exception frame and margin = 5 712 B → 1 450 words. It comes from FreeRTOS's heap
-// (FREERTOS_HEAP_SIZE 30 000 B); a failed creation is said on the console and fails the self-test.
+// the FPU exception frame and margin = 5 752 B → 1 500 words (6 000 B, 248 B more). It comes
+// from FreeRTOS's heap (FREERTOS_HEAP_SIZE 30 000 B); a failed creation is said on the console
+// and fails the self-test.
 constexpr UBaseType_t kOotTaskPriority = 2;
-constexpr uint16_t kOotStackWords = 1450;
+constexpr uint16_t kOotStackWords = 1500;
 
 void oot_task(void*) {
   systemWaitStart();

@@ -97,8 +97,9 @@ class OotEstimator {
 
   // One measurement from the queue, stamped `t_us`.
   void process(const measurement_t& m, uint32_t t_us);
-  // The task's step: drain the queue (each measurement stamped by QueueClock), a zero-velocity
-  // update when not flying, publish.
+  // The task's step: the flying flag (supervisorIsFlying) to the estimator's motion model,
+  // drain the queue (each measurement stamped by QueueClock), a zero-velocity update when not
+  // flying, publish.
   void run_once(uint32_t t_us, bool flying);
   // The stabilizer's copy of the last published state (false before the first).
   bool read(state_t* out);

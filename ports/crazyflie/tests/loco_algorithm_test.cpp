@@ -403,6 +403,25 @@ TEST_F(LocoAlgorithmTest, ParametersAreClampedIntoAUsableConfiguration) {
   EXPECT_FLOAT_EQ(f.goto_s, 1.0f);
 }
 
+TEST(AppGlueTest, EveryReplacedParameterIsSaidOnTheConsoleAtInit) {
+  fake::reset();
+  appInit();
+  dwDevice_t dev;
+  uwbTwrTagAlgorithm.init(&dev);
+  EXPECT_TRUE(fake::console.empty());  // the defaults are a valid MD
+  fake::reset();
+  appInit();
+  landlocParams.role = 1;
+  landlocParams.id = 9;  // not one of the 4 ADs
+  landlocParams.slotUs = 100;
+  landlocParams.stdDev = 0.0f;
+  uwbTwrTagAlgorithm.init(&dev);
+  ASSERT_EQ(fake::console.size(), 3u);
+  EXPECT_NE(fake::console[0].find("runs as AD0"), std::string::npos) << fake::console[0];
+  EXPECT_NE(fake::console[1].find("slotUs"), std::string::npos) << fake::console[1];
+  EXPECT_NE(fake::console[2].find("stdDev"), std::string::npos) << fake::console[2];
+}
+
 SupervisorInputs ad_inputs(uint32_t t_ms, bool fly, bool serving) {
   SupervisorInputs in;
   in.now_ms = t_ms;

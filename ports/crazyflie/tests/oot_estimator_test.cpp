@@ -211,6 +211,43 @@ TEST_F(OotEstimatorTest, FlowKeepsItsOwnSigmaPerAxisAsMmFlowDoes) {
   EXPECT_FLOAT_EQ(est::flow_model(x, m, gyro, 1).variance, 0.5f * 0.5f);
 }
 
+// The stock estimator's switch: the supervisor's flying flag picks the thrust-axis model in the
+// air and the full accelerometer on the ground, from the next prediction on; through the
+// hooks' task step the flag is supervisorIsFlying().
+TEST_F(OotEstimatorTest, TheSupervisorsFlyingFlagSwitchesTheMotionModel) {
+  OotEstimator oot;
+  OotConfig c;
+  c.start_xy_std_m = 0.01f;
+  oot.init(c);
+  EXPECT_FALSE(oot.estimator().flying());  // on the ground at start, as the stock estimator
+  // Hovering level with the thrust's specific force slightly off-axis in the body frame: on the
+  // ground model the x component integrates into velocity, the thrust-axis model ignores it.
+  for (int k = 0; k < 200; ++k) {
+    fake::now_s += 0.001;
+    const measurement_t g = gyro(0.0f, 0.0f, 0.0f);
+    const measurement_t a = acc(0.05f, 0.0f, 1.0f);
+    estimatorEnqueue(&g);
+    estimatorEnqueue(&a);
+    oot.run_once(static_cast<uint32_t>(fake::now_us()), true);
+  }
+  EXPECT_TRUE(oot.estimator().flying());
+  const float vx_flying = oot.estimator().ekf().velocity_world().x();
+  // The same samples through core's estimator on the ground model (no zero-velocity update).
+  est::Estimator ground(c.estimator);
+  ground.reset_known(Eigen::Vector3f::Zero(), 0.0f, 0.01f);
+  for (int k = 1; k <= 200; ++k) {
+    est::ImuSample imu;
+    imu.accel_mps2[0] = 0.05f * kGToMps2;
+    imu.accel_mps2[2] = kGToMps2;
+    ground.add_imu(imu, 1000000u + 1000u * static_cast<uint32_t>(k));
+  }
+  const float vx_ground = ground.ekf().velocity_world().x();
+  EXPECT_GT(std::fabs(vx_ground), 0.05f) << "full accelerometer: 0.05 G along x for 0.2 s";
+  EXPECT_LT(std::fabs(vx_flying), 0.2f * std::fabs(vx_ground)) << "thrust-axis model: no horizontal specific force";
+  oot.run_once(static_cast<uint32_t>(fake::now_us()), false);
+  EXPECT_FALSE(oot.estimator().flying());  // landed: back to the ground model
+}
+
 // Before the HooksInit test: the hooks' task flag is per process (ctest runs each test alone).
 TEST_F(OotEstimatorTest, AFailedTaskCreationFailsTheSelfTestAndSaysSo) {
   fake::task_create_result = -1;  // errCOULD_NOT_ALLOCATE_REQUIRED_MEMORY
