@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/estimation/mds/symmetric_eigen.hpp"
+#include "core/estimation/mds/top_eigen.hpp"
 
 namespace landloc::est {
 
@@ -41,12 +41,13 @@ MdsResult classical_mds(const DistanceMatrix& d, int dims) {
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) B(i, j) = -0.5f * (sq(i, j) - row_mean(i) - row_mean(j) + all_mean);
   }
-  const SymmetricEigen eig = symmetric_eigen(B);
+  // Only the top `dims` eigenpairs are needed (paper §IV-C: X = V·√Λ of the largest ones):
+  // subspace iteration costs O(n²·dims) per iteration where full Jacobi cost O(n³) per sweep.
+  const TopEigen eig = top_symmetric_eigen(B, dims);
   if (!eig.converged) {
     out.status = MdsStatus::Degenerate;
     return out;
   }
-  // The largest `dims` eigenvalues give the coordinates X = V·√Λ (paper §IV-C).
   out.coordinates = MdsCoordinates::Zero(n, 3);
   const float largest = eig.values(0);
   for (int k = 0; k < dims; ++k) {
@@ -61,7 +62,9 @@ MdsResult classical_mds(const DistanceMatrix& d, int dims) {
   int pairs = 0;
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
-      const float e = (out.coordinates.row(i) - out.coordinates.row(j)).norm() - d(i, j);
+      const float dx = out.coordinates(i, 0) - out.coordinates(j, 0), dy = out.coordinates(i, 1) - out.coordinates(j, 1),
+                  dz = out.coordinates(i, 2) - out.coordinates(j, 2);
+      const float e = std::sqrt(dx * dx + dy * dy + dz * dz) - d(i, j);
       s += e * e;
       ++pairs;
     }

@@ -13,6 +13,13 @@
 // The EKF (predict, range/flow/ToF updates) and MDS (4, 8, 16 anchors) are added the same way:
 // a context, an operation and one measure() call each, under the keys of bench/results.json's
 // "mcu_instructions" (ekf_predict, ekf_update_range, …, mds_16).
+//   mds_16_noisy                   MDS of 16 anchors whose distances carry ±3 cm errors (the
+//                                  eigensolver iterates; exact distances converge at once)
+//   shape_refinement_iteration_16  one Levenberg–Marquardt iteration of the survey refinement,
+//                                  16 anchors on the floor (32 parameters), from the MDS start
+//   shape_refinement_covariance_16 its covariance per anchor at the end (32 solves)
+//   weighted_procrustes_8          the frame alignment of 8 surveyed anchors onto their own
+//                                  estimates, one of them 1 m wrong (leave-one-out rejection)
 #include <cmath>
 #include <cstdint>
 
@@ -22,6 +29,8 @@
 #include "core/estimation/ekf/mm_range.hpp"
 #include "core/estimation/ekf/mm_tof.hpp"
 #include "core/estimation/mds/classical_mds.hpp"
+#include "core/estimation/mds/shape_refinement.hpp"
+#include "core/estimation/mds/weighted_procrustes.hpp"
 #include "core/uwb/frame.hpp"
 #include "core/uwb/ranging/ds_twr.hpp"
 #include "core/uwb/ranging/twr_payloads.hpp"
@@ -98,7 +107,7 @@ void mds_operation(void* c) {
   x.gauge_ok = landloc::est::fix_gauge(x.result.coordinates, x.d.rows() == 4 ? 2 : 3);
 }
 
-void make_mds_case(int n, MdsCase* c) {
+void make_mds_case(int n, MdsCase* c, float error_m = 0.0f) {
   landloc::est::MdsCoordinates p = landloc::est::MdsCoordinates::Zero(n, 3);
   for (int i = 0; i < n; ++i) {  // a spiral: no three of the first anchors collinear
     const float a = 1.3f * static_cast<float>(i), rad = 2.5f - 0.08f * static_cast<float>(i);
@@ -108,9 +117,28 @@ void make_mds_case(int n, MdsCase* c) {
   }
   c->d.resize(n, n);
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) c->d(i, j) = (p.row(i) - p.row(j)).norm();
+    for (int j = 0; j < n; ++j) {
+      // The fixed error pattern of programs/mds_check.cpp, symmetric: −3 … +3 units.
+      const float e = i == j ? 0.0f : error_m * static_cast<float>(((i + 1) * (j + 1)) % 7 - 3);
+      c->d(i, j) = (p.row(i) - p.row(j)).norm() + e;
+    }
   }
 }
+
+struct RefineCase {
+  landloc::est::ShapeRefiner refiner;
+  landloc::est::PairSurvey pairs;
+  landloc::est::MdsCoordinates start;
+  landloc::est::ShapeRefinementConfig config;
+  landloc::est::ShapeResult result;
+  bool moved = false;
+};
+
+struct ProcrustesCase {
+  landloc::est::AlignmentPoint points[8];
+  landloc::est::ProcrustesConfig config;
+  landloc::est::ProcrustesResult result;
+};
 
 }  // namespace
 
@@ -210,5 +238,55 @@ int landloc_run_checks(Report& r) {
     measure(r, k.key, mds_operation, &m);
     r.check(m.result.status == MdsStatus::Ok && m.gauge_ok && m.result.stress < 1e-3f, k.key);
   }
+  make_mds_case(16, &m, 0.01f);
+  measure(r, "mds_16_noisy", mds_operation, &m);
+  r.check(m.result.status == MdsStatus::Ok && m.result.stress < 0.05f, "mds_16_noisy");
+
+  // The survey refinement: 16 anchors on a 4 × 4 floor grid, pair distances with the same ±3 cm
+  // pattern, started from their classical MDS.
+  static RefineCase rc;
+  rc.pairs.n = 16;
+  MdsCoordinates grid = MdsCoordinates::Zero(16, 3);
+  for (int i = 0; i < 16; ++i) {
+    grid(i, 0) = -3.0f + 2.0f * static_cast<float>(i % 4);
+    grid(i, 1) = -2.0f + 1.5f * static_cast<float>(i / 4);
+  }
+  m.d.resize(16, 16);
+  for (int i = 0; i < 16; ++i) {
+    for (int j = 0; j < 16; ++j) {
+      const float e = i == j ? 0.0f : 0.01f * static_cast<float>(((i + 1) * (j + 1)) % 7 - 3);
+      m.d(i, j) = (grid.row(i) - grid.row(j)).norm() + e;
+      rc.pairs.distance_m[i][j] = m.d(i, j);
+      rc.pairs.std_m[i][j] = i == j ? 0.0f : 0.02f;
+    }
+  }
+  const MdsResult start = classical_mds(m.d, 2);
+  rc.start = start.coordinates;
+  r.check(start.status == MdsStatus::Ok && rc.refiner.begin(rc.pairs, rc.start, rc.config) == ShapeStatus::Ok,
+          "refinement begins");
+  measure(r, "shape_refinement_iteration_16", [](void* c) { as<RefineCase>(c).moved = as<RefineCase>(c).refiner.iterate(); },
+          &rc);
+  r.check(rc.moved, "the refinement iteration took a step");
+  measure(r, "shape_refinement_covariance_16", [](void* c) { as<RefineCase>(c).result = as<RefineCase>(c).refiner.finish(); },
+          &rc);
+  r.check(rc.result.status == ShapeStatus::Ok && rc.result.covariance[5].trace() > 0.0f, "refinement covariance");
+
+  static ProcrustesCase pc;
+  for (int i = 0; i < 8; ++i) {
+    const float a = 0.785398f * static_cast<float>(i);
+    pc.points[i].source = Eigen::Vector3f(3.0f * std::cos(a), 3.0f * std::sin(a), 0.0f);
+    const float c = std::cos(0.4f), s = std::sin(0.4f);
+    pc.points[i].target = Eigen::Vector3f(c * pc.points[i].source.x() - s * pc.points[i].source.y() + 0.5f,
+                                          s * pc.points[i].source.x() + c * pc.points[i].source.y() - 0.2f, 0.0f);
+    pc.points[i].target.x() += 0.05f * static_cast<float>((i * 3) % 5 - 2);
+    pc.points[i].covariance = Eigen::Matrix3f::Identity() * 0.01f;
+  }
+  pc.points[3].target.x() += 1.0f;
+  measure(r, "weighted_procrustes_8", [](void* c) {
+    ProcrustesCase& x = as<ProcrustesCase>(c);
+    x.result = weighted_procrustes(x.points, 8, x.config);
+  }, &pc);
+  r.check(pc.result.status == ProcrustesStatus::Ok && pc.result.rejected[3] && pc.result.used == 7,
+          "weighted_procrustes_8 rejected the 1 m-wrong anchor");
   return r.failures();
 }

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+#include "core/estimation/mds/anchor_survey.hpp"
+
+#include <cmath>
+
+namespace landloc::est {
+namespace {
+
+// Σ Huber(residual / σ) over every measured pair between surveyed anchors.
+float robust_cost(const PairSurvey& pairs, const ShapeResult& shape, const ShapeRefinementConfig& config) {
+  float c = 0.0f;
+  for (int i = 0; i < pairs.n; ++i) {
+    for (int j = i + 1; j < pairs.n; ++j) {
+      if (!shape.surveyed[i] || !shape.surveyed[j] || !(pairs.std_m[i][j] > 0.0f)) continue;
+      const float h = pair_distance(shape.coordinates, i, j, config.dims);
+      const float u = std::fabs(pairs.distance_m[i][j] - h) / pairs.std_m[i][j];
+      c += u <= config.huber_k ? 0.5f * u * u : config.huber_k * u - 0.5f * config.huber_k * config.huber_k;
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+AnchorSurvey survey_anchors(const PairSurvey& pairs, const MdsCoordinates& commanded, const ShapeRefinementConfig& config,
+                            ShapeRefiner& refiner) {
+  AnchorSurvey out;
+  const int n = pairs.n;
+  out.shape.status = ShapeStatus::BadInput;
+  if (n < config.dims + 1 || n > kMaxMdsAnchors || commanded.rows() != n) return out;
+  // Live anchors: at least dims measured pairs (repeated: dropping one can starve another).
+  bool live[kMaxMdsAnchors];
+  for (int i = 0; i < n; ++i) live[i] = true;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < n; ++i) {
+      if (!live[i]) continue;
+      int degree = 0;
+      for (int j = 0; j < n; ++j) degree += j != i && live[j] && pairs.std_m[i][j] > 0.0f;
+      if (degree < config.dims) live[i] = false, changed = true;
+    }
+  }
+  int index[kMaxMdsAnchors], m = 0;
+  for (int i = 0; i < n; ++i) {
+    if (live[i]) index[m++] = i;
+  }
+  if (m < config.dims + 1) {
+    out.shape.status = ShapeStatus::TooFewAnchors;
+    return out;
+  }
+  DistanceMatrix d(m, m);
+  for (int a = 0; a < m; ++a) {
+    for (int b = 0; b < m; ++b) {
+      const int i = index[a], j = index[b];
+      const bool measured = pairs.std_m[i][j] > 0.0f;
+      d(a, b) = i == j ? 0.0f : measured ? pairs.distance_m[i][j] : pair_distance(commanded, i, j, config.dims);
+    }
+  }
+  const MdsResult mds = classical_mds(d, config.dims);
+  out.mds_status = mds.status;
+  if (mds.status != MdsStatus::Ok) return out;
+  MdsCoordinates start = commanded;  // dead anchors keep their commanded place (not surveyed)
+  for (int a = 0; a < m; ++a) {
+    start.row(index[a]) = mds.coordinates.row(a);
+    if (config.dims == 2) start(index[a], 2) = commanded(index[a], 2);
+  }
+  // The MDS start alone, aligned to the commanded layout, for comparison.
+  ShapeResult mds_only;
+  mds_only.coordinates = start;
+  for (int i = 0; i < n; ++i) mds_only.surveyed[i] = live[i], mds_only.covariance[i].setZero();
+  if (resolve_reflection(mds_only, commanded, config.dims)) out.mds = mds_only.coordinates;
+  // Stress has local minima (an anchor folded over its neighbours, most often when an outlier
+  // pair distorts the MDS start): refine from the MDS start and from the commanded layout (which
+  // the landing error keeps within a few tens of cm) and keep the fit that explains all measured
+  // pairs better (robust cost, rejected pairs included).
+  out.shape = refiner.refine(pairs, start, config);
+  MdsCoordinates start2 = commanded;
+  const ShapeResult second = refiner.refine(pairs, start2, config);
+  if (second.status == ShapeStatus::Ok &&
+      (out.shape.status != ShapeStatus::Ok || robust_cost(pairs, second, config) < robust_cost(pairs, out.shape, config))) {
+    out.shape = second;
+  }
+  if (out.shape.status == ShapeStatus::Ok && !resolve_reflection(out.shape, commanded, config.dims)) {
+    out.shape.status = ShapeStatus::NotRigid;
+  }
+  return out;
+}
+
+}  // namespace landloc::est
