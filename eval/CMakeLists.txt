@@ -15,6 +15,7 @@ add_library(landloc_eval STATIC
   dead_reckoning.cpp
   flow_residuals.cpp
   heading_drift.cpp
+  frame_metrics.cpp
 )
 target_include_directories(landloc_eval PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(landloc_eval PUBLIC Eigen3::Eigen landloc_core landloc_io)

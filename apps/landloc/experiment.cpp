@@ -9,6 +9,7 @@
 #include "eval/control_metrics.hpp"
 #include "eval/drone_trajectory.hpp"
 #include "eval/formation_metrics.hpp"
+#include "eval/frame_metrics.hpp"
 #include "eval/landing_metrics.hpp"
 #include "eval/localization_metrics.hpp"
 #include "eval/onboard_metrics.hpp"
@@ -34,11 +35,15 @@ std::optional<RunMetrics> measure(const sim::MissionResult& r, std::string* erro
   RunMetrics m;
   const eval::TimeWindow w{r.circle_from_s, r.circle_to_s};
   std::vector<eval::Trajectory> trajectories;  // the MDs that share the common window
+  std::vector<eval::Trajectory> every_md;      // every MD, each in its own window (aligned l-RMSE)
+  std::vector<eval::TimeWindow> own_windows;
   double sq = 0, samples = 0, c = 0, shift = 0;
   for (const auto& md : r.mds) {
     const eval::Trajectory t = eval::trajectory_of(md.log);
     if (!md.joined_late) trajectories.push_back(t);
     const eval::TimeWindow own{md.eval_from_s, md.eval_to_s};
+    every_md.push_back(t);
+    own_windows.push_back(own);
     const auto l = eval::localization_rmse(t, own);
     const auto cr = eval::control_rmse(t, own);
     if (!l || !cr) {
@@ -65,6 +70,14 @@ std::optional<RunMetrics> measure(const sim::MissionResult& r, std::string* erro
       m.relative_distance_m = f->mean_abs_error_m;
     }
   }
+  const auto aligned = eval::best_rigid_alignment(every_md, own_windows);
+  if (aligned) m.l_rmse_aligned_m = aligned->aligned_rmse_m;
+  std::vector<eval::AnchorPlacement> placements;
+  for (const auto& ad : r.ads) {
+    if (!ad.failed) placements.push_back({ad.landed, ad.announced});
+  }
+  const auto frame = eval::anchor_frame_error_m(placements);
+  if (frame) m.anchor_frame_error_m = *frame;
   const auto period = eval::round_period_s(r.mds[0].ranges_from_ad0_s);
   m.round_period_s = period ? *period : 0.0;
   if (r.system == sim::System::AutomaticLanding || r.system == sim::System::SelfLocalizing) {
@@ -94,9 +107,11 @@ std::optional<RunMetrics> measure(const sim::MissionResult& r, std::string* erro
 }
 
 nlohmann::json aggregate(sim::System system, int mission_drones, const std::vector<RunMetrics>& runs) {
-  std::vector<double> l, c, shift, rel, period, land, asl, mdp, adp;
+  std::vector<double> l, c, shift, rel, period, land, asl, mdp, adp, frame, aligned;
   for (const auto& r : runs) {
     l.push_back(r.l_rmse_m);
+    if (r.l_rmse_aligned_m) aligned.push_back(*r.l_rmse_aligned_m);
+    if (r.anchor_frame_error_m) frame.push_back(*r.anchor_frame_error_m);
     c.push_back(r.c_rmse_m);
     shift.push_back(r.shift_m);
     rel.push_back(r.relative_distance_pct);
@@ -115,6 +130,8 @@ nlohmann::json aggregate(sim::System system, int mission_drones, const std::vect
   row["mission_drones"] = mission_drones;
   row["repetitions"] = runs.size();
   row["l_rmse_m"] = stat(l);
+  row["l_rmse_aligned_m"] = aligned.empty() ? nlohmann::json(nullptr) : stat(aligned);
+  row["anchor_frame_error_m"] = frame.empty() ? nlohmann::json(nullptr) : stat(frame);
   row["c_rmse_m"] = stat(c);
   row["landing_error_m"] = land.empty() ? nlohmann::json(nullptr) : stat(land);
   row["shift_m"] = stat(shift);
@@ -167,6 +184,8 @@ nlohmann::json summary_json(const sim::MissionResult& r, const RunMetrics& m) {
   j["md_uwb_power_w"] = m.md_power_w;
   j["ad_uwb_power_w"] = m.ad_power_w ? nlohmann::json(*m.ad_power_w) : nlohmann::json(nullptr);
   j["max_error_m"] = m.max_error_m;
+  j["l_rmse_aligned_m"] = m.l_rmse_aligned_m ? nlohmann::json(*m.l_rmse_aligned_m) : nlohmann::json(nullptr);
+  j["anchor_frame_error_m"] = m.anchor_frame_error_m ? nlohmann::json(*m.anchor_frame_error_m) : nlohmann::json(nullptr);
   if (r.asl_ran) j["asl_leader"] = r.asl_leader;
   nlohmann::json ads = nlohmann::json::array();
   for (const auto& a : r.ads) {

@@ -26,6 +26,9 @@ struct RunMetrics {
   double md_power_w = 0;
   std::optional<double> ad_power_w;       // not for the powered LPS anchors
   double max_error_m = 0;                 // worst 3D estimate error of any MD in its window (divergence check)
+  std::optional<double> anchor_frame_error_m;  // RMS of announced − true over the live ADs (eval/frame_metrics.hpp)
+  std::optional<double> l_rmse_aligned_m;  // l-RMSE after the best rigid alignment of the frame onto the truth
+                                           // (none when the MDs' samples do not fix a heading: all at one point)
 };
 
 // nullopt and `error` set when the mission failed or a metric could not be computed.
