@@ -15,6 +15,7 @@ add_library(landloc_eval STATIC
   dead_reckoning.cpp
   flow_residuals.cpp
   heading_drift.cpp
+  frame_metrics.cpp
   sweep_grid.cpp
 )
 target_include_directories(landloc_eval PUBLIC ${PROJECT_SOURCE_DIR})

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "core/estimation/mds/symmetric_eigen.hpp"
+#include "core/estimation/mds/top_eigen.hpp"
 
 namespace landloc::est {
 
@@ -37,8 +37,7 @@ struct MdsResult {
 struct MdsWorkspace {
   DistanceMatrix squared;
   DistanceMatrix centred;
-  DistanceMatrix rotated;  // symmetric_eigen's working copy
-  SymmetricEigen eigen;
+  TopEigen eigen;  // the top `dims` eigenpairs (top_eigen.hpp)
 };
 
 // `dims` is 2 (anchors at one height: the paper's hovering ADs) or 3.
