@@ -115,6 +115,31 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
       }
     }
   }
+  // Anchor ids the log uses that the anchors file lacks: named (or, when asked, dropped and counted).
+  {
+    std::vector<int> missing;
+    const auto check = [&](double id) {
+      const int i = static_cast<int>(id);
+      if (cfg.anchors.count(i) == 0 && std::find(missing.begin(), missing.end(), i) == missing.end()) missing.push_back(i);
+    };
+    if (has_tdoa) {
+      for (double id : *col(tdoa, "idA")) check(id);
+      for (double id : *col(tdoa, "idB")) check(id);
+    } else {
+      for (double id : *col(dist, "id")) check(id);
+    }
+    std::sort(missing.begin(), missing.end());
+    if (!missing.empty() && cfg.use_uwb) {
+      if (!cfg.drop_unknown_anchors) {
+        std::string ids;
+        for (int i : missing) ids += (ids.empty() ? "" : ", ") + std::to_string(i);
+        r.error = "the log ranges to anchor id" + std::string(missing.size() > 1 ? "s " : " ") + ids +
+                  ", which the anchors file lacks (--drop-unknown-anchors replays without them)";
+        return r;
+      }
+      r.unknown_anchor_ids = missing;
+    }
+  }
   // Every record in time order (stable: file order breaks ties).
   struct Item {
     uint64_t t;
@@ -198,6 +223,7 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
       }
       case kRange: {
         const auto a = cfg.anchors.find(static_cast<int>(v(0)));
+        if (cfg.use_uwb && a == cfg.anchors.end()) ++r.dropped_unknown_anchor;
         if (!initialised || !cfg.use_uwb || a == cfg.anchors.end()) break;
         est::RangeMeasurement m;
         for (int k = 0; k < 3; ++k) m.anchor_m[k] = static_cast<float>(a->second[k]);
@@ -210,6 +236,7 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
       case kTdoa: {
         const auto a0 = cfg.anchors.find(static_cast<int>(v(0)));
         const auto a1 = cfg.anchors.find(static_cast<int>(v(1)));
+        if (cfg.use_uwb && (a0 == cfg.anchors.end() || a1 == cfg.anchors.end())) ++r.dropped_unknown_anchor;
         if (!initialised || !cfg.use_uwb || a0 == cfg.anchors.end() || a1 == cfg.anchors.end()) break;
         if (tof_height_m < cfg.tdoa_min_height_m) break;
         est::TdoaMeasurement m;

@@ -61,6 +61,9 @@ struct ReplayConfig {
   // 56–67 % of samples > 1 m off, README §7) and would lock the filter into a wrong place.
   double tdoa_min_height_m = 0.3;
   double airborne_min_z_m = 0.3;  // evaluation: pose z above this (flights); all samples if never
+  // The log ranges to an anchor id that `anchors` lacks: an error naming the ids (false), or drop
+  // those measurements and count them (true: ReplayResult::dropped_unknown_anchor).
+  bool drop_unknown_anchors = false;
   est::EstimatorConfig estimator{};
   // Which motion model runs when (est::Estimator::set_flying):
   // - FromLog: the drone's own flying state where the log carries it (the simulator's logs: event
@@ -94,6 +97,9 @@ struct ReplayResult {
   uint32_t fused[est::kSourceCount] = {}, rejected[est::kSourceCount] = {};
   bool had_truth = false;
   bool flying_from_log = false;  // the log carried the flying state and the replay followed it
+  // With drop_unknown_anchors: the ids the anchors file lacks, and the measurements that cost.
+  std::vector<int> unknown_anchor_ids;
+  size_t dropped_unknown_anchor = 0;
   // The estimator's bias states at the end of the log (est::BiasStateConfig; 0 when off).
   Eigen::Vector3d accel_bias_mps2 = Eigen::Vector3d::Zero();
   std::map<int, double> range_bias_m;  // anchor id → bias, for the anchors the log used

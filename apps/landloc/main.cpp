@@ -77,6 +77,7 @@ struct ReplayFeatures {
   bool accel_bias = false;  // estimated accelerometer bias state
   bool range_bias = false;  // estimated per-anchor range bias states
   bool full_accel = false;  // full-accelerometer motion model instead of the thrust-axis one
+  bool drop_unknown_anchors = false;  // replay without the measurements to anchors the CSV lacks
   bool tof_from_tag = false;  // add the tag's lever arm to the ToF readings
   double range_bias_prior_m = eval::kLpsTwrOffsetM;  // prior mean of every range bias (calibrated elsewhere)
   double range_bias_std_m = est::BiasStateConfig{}.range_std_m;
@@ -93,6 +94,7 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
   cfg.estimator.bias.range_random_walk = static_cast<float>(features.range_bias_walk);
   if (features.full_accel) cfg.use_full_accelerometer();
   cfg.tof_from_tag = features.tof_from_tag;
+  cfg.drop_unknown_anchors = features.drop_unknown_anchors;
   std::string error;
   if (!eval::load_anchors_csv(anchors_path, &cfg.anchors, &error)) return fail(error);
   if (!tag_offset.empty()) {
@@ -131,6 +133,9 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
     j["rmse_m"] = nullptr;  // no estPose in the log: nothing to compare with
   }
   j["samples"] = r.evaluated;
+  if (features.drop_unknown_anchors) {
+    j["unknown_anchors"] = {{"ids", r.unknown_anchor_ids}, {"measurements_dropped", r.dropped_unknown_anchor}};
+  }
   const char* names[] = {"range", "flow", "tof", "tdoa", "at_rest"};
   for (int s = 0; s < est::kSourceCount; ++s) {
     j["rejected"][names[s]] = r.rejected[s];
@@ -180,7 +185,8 @@ const char* paper_cell(sim::System s, int n) {
   return "—";
 }
 
-int reproduce_command(const std::string& out_dir, int repetitions, double circle_s, int jobs, bool figures) {
+int reproduce_command(const std::string& out_dir, int repetitions, double circle_s, int jobs, bool figures,
+                      bool stock_flying_switch) {
   if (repetitions < 1 || repetitions > 100) return fail("--repetitions must be within 1..100");
   if (circle_s < 5 || circle_s > 600) return fail("--circle-s must be within 5..600");
   const sim::System systems[] = {sim::System::IdealLanding, sim::System::AutomaticLanding, sim::System::SelfLocalizing,
@@ -209,6 +215,7 @@ int reproduce_command(const std::string& out_dir, int repetitions, double circle
     c.mission_drones = work[k].n;
     c.seed = 1 + static_cast<uint64_t>(work[k].rep);  // the same seeds for every system
     c.circle_duration_s = circle_s;
+    c.stock_flying_switch = stock_flying_switch;
     const sim::MissionResult r = sim::run_mission(c);
     metrics[k] = app::measure(r, &errors[k]);
     const size_t d = ++done;
@@ -261,7 +268,7 @@ int reproduce_command(const std::string& out_dir, int repetitions, double circle
               "(8 MDs); round 48 / 96 ms; MD UWB 342 mW (8 MDs); ASL 5.7 s\n");
   std::string error;
   if (!app::make_directory(out_dir, &error)) return fail(error);
-  const nlohmann::json results = {{"rows", rows}};
+  const nlohmann::json results = {{"rows", rows}, {"stock_flying_switch", stock_flying_switch}};
   if (!app::write_file_atomically(out_dir + "/results.json", results.dump(2) + "\n", &error)) return fail(error);
   if (figure_md &&
       !app::write_file_atomically(out_dir + "/trajectory_automatic_md0.csv", app::trajectory_csv(*figure_md), &error)) {
@@ -300,6 +307,9 @@ int main(int argc, char** argv) {
   rep->add_option("--circle-s", circle_s, "circle duration, s (paper: 30)");
   rep->add_option("--jobs", jobs, "missions run in parallel");
   rep->add_flag("--no-figures", no_figures, "skip the matplotlib figures");
+  bool flying_switch = false;
+  rep->add_flag("--stock-flying-switch", flying_switch,
+                "every drone's EKF switches motion model on a supervisor-like flying detector, as the stock Crazyflie");
   std::string log_path, anchors_path, tag_offset;
   bool init_from_truth = false;
   auto* replay = app.add_subcommand("replay", "run core's EKF offline over a Crazyflie uSD log");
@@ -317,6 +327,8 @@ int main(int argc, char** argv) {
   replay->add_flag("--tof-lever-arm", features.tof_from_tag,
                    "add the tag antenna's height above the body origin (--tag-offset z) to each ToF reading");
   replay->add_flag("--full-accel", features.full_accel, "full-accelerometer motion model instead of the thrust-axis one");
+  replay->add_flag("--drop-unknown-anchors", features.drop_unknown_anchors,
+                   "replay without the measurements to anchor ids the anchors file lacks (default: name them, exit 2)");
   replay->add_option("--out", out, "output directory")->required();
   replay->add_flag("--no-figures", no_figures, "skip the figure");
   app::FaultsOptions faults;
@@ -337,5 +349,5 @@ int main(int argc, char** argv) {
   if (*rc) return app::rates_command(rates);
   if (*run) return run_command(scenario, out, usd_logs);
   if (*replay) return replay_command(log_path, anchors_path, tag_offset, init_from_truth, features, out, !no_figures);
-  return reproduce_command(out, repetitions, circle_s, jobs, !no_figures);
+  return reproduce_command(out, repetitions, circle_s, jobs, !no_figures, flying_switch);
 }

@@ -72,5 +72,32 @@ TEST(EvalReplay, BadInputIsNamed) {
   EXPECT_FALSE(replay_log(empty, cfg).error.empty());
 }
 
+// An anchors file that lacks ids the log ranges to (a user giving only anchor 0 for an 8-anchor
+// log): the ids are named and nothing is replayed; with drop_unknown_anchors the replay runs
+// without them and says how many measurements that cost.
+TEST(EvalReplay, AnchorIdsMissingFromTheAnchorsFileAreNamed) {
+  io::UsdLog log;
+  const auto f = io::VarType::F32;
+  log.add_event({1, "estAcceleration", {{"acc.x", f}, {"acc.y", f}, {"acc.z", f}}});
+  log.add_event({5, "estGyroscope", {{"gyro.x", f}, {"gyro.y", f}, {"gyro.z", f}}});
+  log.add_event({3, "estDistance", {{"id", io::VarType::U8}, {"distance", f}}});
+  for (uint64_t t = 1000; t <= 100000; t += 1000) {
+    log.append(1, t, {0.0, 0.0, 1.0});
+    log.append(5, t, {0.0, 0.0, 0.0});
+    if (t % 10000 == 0) log.append(3, t, {static_cast<double>(t / 10000 % 3 == 0 ? 0 : (t / 10000 % 3 == 1 ? 3 : 5)), 2.0});
+  }
+  ReplayConfig cfg;
+  cfg.anchors[0] = {1.0, 1.0, 1.0};
+  const ReplayResult r = replay_log(log, cfg);
+  EXPECT_NE(r.error.find("anchor ids 3, 5"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("--drop-unknown-anchors"), std::string::npos) << r.error;
+  cfg.drop_unknown_anchors = true;
+  const ReplayResult d = replay_log(log, cfg);
+  ASSERT_TRUE(d.error.empty()) << d.error;
+  EXPECT_EQ(d.unknown_anchor_ids, (std::vector<int>{3, 5}));
+  EXPECT_EQ(d.dropped_unknown_anchor, 7u);  // of the 10 ranges, ids 3 and 5: t = 10, 20, 40, 50, 70, 80, 100 ms
+  EXPECT_EQ(d.fused[static_cast<int>(est::Source::Range)] + d.rejected[static_cast<int>(est::Source::Range)], 3u);
+}
+
 }  // namespace
 }  // namespace landloc::eval

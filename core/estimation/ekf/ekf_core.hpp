@@ -1,6 +1,14 @@
 // SPDX-License-Identifier: MIT
-// The filter itself: IMU prediction, one scalar update in Joseph form with an innovation gate,
-// attitude reset, covariance bounds. Knows nothing of sensors; mm_*.cpp say what is measured.
+// The filter itself: IMU prediction, one scalar update in Joseph form with an innovation gate and
+// an optional Huber down-weighting, attitude reset, covariance bounds. Knows nothing of sensors;
+// mm_*.cpp say what is measured.
+//
+// One filter for every configuration: the nine error states (ekf_state.hpp) and up to eleven
+// optional bias states, stored after them in the order they were switched on. Every step runs
+// over the states that are on only (n = 9 … 20), so the stock configuration costs what a 9-state
+// filter costs. The covariance steps exploit what is known of their matrices: F differs from I
+// in 3 × 3 blocks of the nine nav rows, H has a few non-zeros, P is symmetric (only j ≥ i is
+// computed). No step keeps a matrix on the stack (the Crazyflie's estimator task has 2.4 kB).
 #pragma once
 
 #include "core/estimation/ekf/ekf_state.hpp"
@@ -41,44 +49,35 @@ struct ImuAverage {
 
 enum class FuseResult : uint8_t { Fused, Rejected, Invalid };
 
-// Optional states after the nine of the error state (EkfT<kAugmentedStateDim>): an accelerometer
-// bias (body, m/s², subtracted from the specific force) and one range bias per anchor id
-// 0…kMaxBiasAnchors−1 (m, added to a TWR range; a TDoA sees the difference of its two anchors').
-// Each is a random walk; a state that is not switched on keeps zero variance and value, so it
-// never moves and never moves anything else.
+// Optional states after the nine of the error state: an accelerometer bias (body, m/s²,
+// subtracted from the specific force) and one range bias per anchor id 0…kMaxBiasAnchors−1 (m,
+// added to a TWR range; a TDoA sees the difference of its two anchors'). Each is a random walk. A
+// state that is off is not in the filter at all: value 0, no covariance, no cost.
 inline constexpr int kMaxBiasAnchors = 8;
 enum ExtraStateIndex : int { kBax = kStateDim, kBay, kBaz, kRangeBias0 };
-inline constexpr int kAugmentedStateDim = kRangeBias0 + kMaxBiasAnchors;
+inline constexpr int kMaxStateDim = kRangeBias0 + kMaxBiasAnchors;  // 20
+inline constexpr int kMaxExtraStates = kMaxStateDim - kStateDim;
 
-// N = kStateDim is the stock filter (Ekf); N = kAugmentedStateDim carries the bias states.
-template <int N>
-class EkfT {
+class Ekf {
  public:
-  using Vector = Eigen::Matrix<float, N, 1>;
-  using Matrix = Eigen::Matrix<float, N, N>;
-  using Row = Eigen::Matrix<float, 1, N>;
-  static constexpr int kExtra = N - kStateDim;
-
-  explicit EkfT(const EkfNoise& noise = {}, const MotionModel& motion = {}) : noise_(noise), motion_(motion) {
-    reset({0, 0, 0}, 0.0f, {1, 1, 1});
-  }
+  explicit Ekf(const EkfNoise& noise = {}, const MotionModel& motion = {});
 
   // Level attitude at `yaw_rad`, at rest, with the given position standard deviations; the
   // attitude starts with σ 0.01 rad roll/pitch and 0.01 rad yaw, velocity with σ 0.01 m/s.
-  // Extra states: value 0, variance 0, switched off.
+  // Every extra state off.
   void reset(const Eigen::Vector3f& position, float yaw_rad, const Eigen::Vector3f& position_std_m);
 
   // Propagate over dt with the mean IMU of that interval, with the flying or the ground model
   // (MotionModel).
   void predict(const ImuAverage& imu, float dt_s, bool flying = false);
 
-  // Gate: reject if innovation² > gate · (H P Hᵀ + R); gate ≤ 0 disables it.
-  FuseResult fuse(const ScalarMeasurement& m, float gate, SourceStatus* status, uint32_t now_us);
-  // The same with a full-length row (H over the extra states too): `m.H` is ignored.
-  FuseResult fuse(const ScalarMeasurement& m, const Row& H, float gate, SourceStatus* status, uint32_t now_us);
+  // One scalar measurement (its terms on extra states that are off are ignored). Gate: reject if
+  // innovation² > gate · (H P Hᵀ + R); gate ≤ 0 disables it. Huber (huber_k > 0): what passes the
+  // gate with |innovation| > k·√S is fused with its noise raised so that it pulls linearly, not
+  // quadratically (an M-estimator's weight k·√S/|y|), for heavy-tailed ranges.
+  FuseResult fuse(const ScalarMeasurement& m, float gate, SourceStatus* status, uint32_t now_us, float huber_k = 0.0f);
 
   const NavState& state() const { return x_; }
-  const Matrix& covariance() const { return P_; }
   Eigen::Vector3f velocity_world() const { return x_.attitude * x_.velocity; }
   Eigen::Matrix3f rotation() const { return x_.attitude.toRotationMatrix(); }
   const EkfNoise& noise() const { return noise_; }
@@ -86,18 +85,29 @@ class EkfT {
   // The attitude the ground model reverts to: the one of the last reset.
   const Eigen::Quaternionf& initial_attitude() const { return initial_attitude_; }
 
+  // Covariance between states i and j (StateIndex / ExtraStateIndex; 0 for a state that is off).
+  float covariance(int i, int j) const;
+  StateMatrix nav_covariance() const;  // the nine error states
+  Eigen::Matrix3f position_covariance() const;
+  int dimension() const { return n_; }  // states on: 9 + the extra states switched on
+
   // Raise the position variance to at least std² on each axis (re-acquisition after a loss).
   void inflate_position(float std_m);
   // For tests and offline tools: overwrite the state (the covariance stays).
   void set_state(const NavState& x) { x_ = x; }
 
-  // Extra state `index` (kBax…N−1): switch it on with a prior and a random walk (σ per √s).
+  // Extra state `index` (kBax…kMaxStateDim−1): switch it on with a prior and a random walk (σ per
+  // √s), uncorrelated with the rest. Again on an active state: its value and variance restart.
   void enable_extra(int index, float mean, float std, float random_walk_per_sqrt_s);
-  bool extra_enabled(int index) const { return index >= kStateDim && index < N && extra_on_[index - kStateDim]; }
+  bool extra_enabled(int index) const {
+    return index >= kStateDim && index < kMaxStateDim && pos_[index - kStateDim] >= 0;
+  }
   float extra(int index) const { return extra_enabled(index) ? extra_[index - kStateDim] : 0.0f; }
   Eigen::Vector3f accel_bias() const { return {extra(kBax), extra(kBay), extra(kBaz)}; }
+  bool any_extra_enabled() const { return n_ > kStateDim; }
 
  private:
+  void add_process_noise(const Eigen::Matrix3f& R, float dt_s);
   void reset_attitude_error();
   void bound_covariance();
 
@@ -105,17 +115,14 @@ class EkfT {
   MotionModel motion_;
   NavState x_;
   Eigen::Quaternionf initial_attitude_ = Eigen::Quaternionf::Identity();
-  Matrix P_;
-  // Extra states (unused for N = kStateDim: one dummy element).
-  static constexpr int kExtraStorage = kExtra > 0 ? kExtra : 1;
-  float extra_[kExtraStorage] = {};
-  float extra_rw_[kExtraStorage] = {};
-  bool extra_on_[kExtraStorage] = {};
+  int n_ = kStateDim;
+  // P over the states that are on: rows/columns 0…n−1 (nav states first, then the extras in the
+  // order they were switched on). Entries beyond n are never read.
+  float P_[kMaxStateDim][kMaxStateDim] = {};
+  int8_t pos_[kMaxExtraStates] = {};   // extra state → its row in P, −1 when off
+  int8_t slot_[kMaxExtraStates] = {};  // row n (≥ 9) − 9 → extra state
+  float extra_[kMaxExtraStates] = {};
+  float extra_rw_[kMaxExtraStates] = {};
 };
-
-using Ekf = EkfT<kStateDim>;
-using AugmentedEkf = EkfT<kAugmentedStateDim>;
-extern template class EkfT<kStateDim>;
-extern template class EkfT<kAugmentedStateDim>;
 
 }  // namespace landloc::est

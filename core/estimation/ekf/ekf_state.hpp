@@ -25,9 +25,17 @@ struct NavState {
   Eigen::Vector3f attitude_error = Eigen::Vector3f::Zero();      // zero outside an update cycle
 };
 
-// One scalar measurement, linearised: z ≈ h(x) + H·δx. Models fill it; the filter fuses it.
+// A measurement's dependence on an optional (bias) state: ∂h/∂x_index = h (ekf_core.hpp).
+struct ExtraTerm {
+  int8_t index = -1;  // ExtraStateIndex; −1: none
+  float h = 0.0f;
+};
+
+// One scalar measurement, linearised: z ≈ h(x) + H·δx (+ the extra terms). Models fill it; the
+// filter fuses it.
 struct ScalarMeasurement {
   MeasurementRow H = MeasurementRow::Zero();
+  ExtraTerm extra[2] = {};  // e.g. a TDoA's two range biases (mm_bias)
   float observation = 0.0f;  // z
   float predicted = 0.0f;    // h(x)
   float variance = 0.0f;     // R

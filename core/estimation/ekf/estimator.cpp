@@ -12,33 +12,25 @@
 namespace landloc::est {
 
 Estimator::Estimator(const EstimatorConfig& config)
-    : config_(config),
-      augmented_(config.bias.accel || config.bias.range),
-      ekf_(config.noise, config.motion),
-      aug_(config.noise, config.motion) {
+    : config_(config), ekf_(config.noise, config.motion) {
   enable_bias_states();
 }
 
 void Estimator::enable_bias_states() {
   const BiasStateConfig& b = config_.bias;
   if (b.accel) {
-    for (int i = 0; i < 3; ++i) aug_.enable_extra(kBax + i, 0.0f, b.accel_std_mps2, b.accel_random_walk);
+    for (int i = 0; i < 3; ++i) ekf_.enable_extra(kBax + i, 0.0f, b.accel_std_mps2, b.accel_random_walk);
   }
   if (b.range) {
     for (int k = 0; k < kMaxBiasAnchors; ++k) {
-      aug_.enable_extra(kRangeBias0 + k, b.range_prior_m, b.range_std_m, b.range_random_walk);
+      ekf_.enable_extra(kRangeBias0 + k, b.range_prior_m, b.range_std_m, b.range_random_walk);
     }
   }
 }
 
-Eigen::Matrix3f Estimator::position_covariance() const {
-  if (augmented_) return aug_.covariance().block<3, 3>(kPx, kPx);
-  return ekf_.covariance().block<3, 3>(kPx, kPx);
-}
-
 float Estimator::range_bias(int anchor_id) const {
-  if (!augmented_ || anchor_id < 0 || anchor_id >= kMaxBiasAnchors) return 0.0f;
-  return aug_.extra(kRangeBias0 + anchor_id);
+  if (anchor_id < 0 || anchor_id >= kMaxBiasAnchors) return 0.0f;
+  return ekf_.extra(kRangeBias0 + anchor_id);
 }
 
 void Estimator::restart_clock() {
@@ -50,22 +42,14 @@ void Estimator::restart_clock() {
 }
 
 void Estimator::reset_known(const Eigen::Vector3f& position, float yaw_rad, float position_std_m) {
-  if (augmented_) {
-    aug_.reset(position, yaw_rad, Eigen::Vector3f::Constant(position_std_m));
-    enable_bias_states();
-  } else {
-    ekf_.reset(position, yaw_rad, Eigen::Vector3f::Constant(position_std_m));
-  }
+  ekf_.reset(position, yaw_rad, Eigen::Vector3f::Constant(position_std_m));
+  enable_bias_states();
   restart_clock();
 }
 
 void Estimator::reset_unknown_xy(const Eigen::Vector3f& guess, float yaw_rad, float xy_std_m) {
-  if (augmented_) {
-    aug_.reset(guess, yaw_rad, Eigen::Vector3f(xy_std_m, xy_std_m, 0.01f));
-    enable_bias_states();
-  } else {
-    ekf_.reset(guess, yaw_rad, Eigen::Vector3f(xy_std_m, xy_std_m, 0.01f));
-  }
+  ekf_.reset(guess, yaw_rad, Eigen::Vector3f(xy_std_m, xy_std_m, 0.01f));
+  enable_bias_states();
   restart_clock();
 }
 
@@ -91,11 +75,7 @@ void Estimator::flush_imu() {
   ImuAverage avg;
   avg.gyro_rad_s = gyro_sum_ / static_cast<float>(imu_count_);
   avg.accel_mps2 = accel_sum_ / static_cast<float>(imu_count_);
-  if (augmented_) {
-    aug_.predict(avg, static_cast<float>(elapsed) * 1e-6f, flying_);
-  } else {
-    ekf_.predict(avg, static_cast<float>(elapsed) * 1e-6f, flying_);
-  }
+  ekf_.predict(avg, static_cast<float>(elapsed) * 1e-6f, flying_);
   ++predictions_;
   gyro_sum_.setZero();
   accel_sum_.setZero();
@@ -115,15 +95,7 @@ float Estimator::gate(Source s) const {
 }
 
 FuseResult Estimator::add_scalar(Source source, const ScalarMeasurement& m, uint32_t t_us) {
-  if (augmented_) return aug_.fuse(m, gate(source), &status_[static_cast<int>(source)], t_us);
   return ekf_.fuse(m, gate(source), &status_[static_cast<int>(source)], t_us);
-}
-
-FuseResult Estimator::fuse_with_range_bias(Source source, ScalarMeasurement m, int id_plus, int id_minus,
-                                           uint32_t t_us) {
-  if (!augmented_) return add_scalar(source, m, t_us);
-  const AugmentedMeasurement a = with_range_bias(m, aug_, id_plus, id_minus);
-  return aug_.fuse(a.m, a.H, gate(source), &status_[static_cast<int>(source)], t_us);
 }
 
 FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
@@ -137,14 +109,10 @@ FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
     const float curvature = (P(kPx, kPx) + P(kPy, kPy) + P(kPz, kPz)) / (2.0f * s.predicted);
     s.variance += curvature * curvature;
   }
-  const FuseResult r = fuse_with_range_bias(Source::Range, s, m.anchor_id, -1, t_us);
+  const FuseResult r = add_scalar(Source::Range, with_range_bias(s, ekf_, m.anchor_id, -1), t_us);
   if (r == FuseResult::Rejected) {
     if (++range_rejections_in_a_row_ >= config_.range_rejections_before_reset) {
-      if (augmented_) {
-        aug_.inflate_position(config_.reacquire_std_m);
-      } else {
-        ekf_.inflate_position(config_.reacquire_std_m);
-      }
+      ekf_.inflate_position(config_.reacquire_std_m);
       range_rejections_in_a_row_ = 0;
       ++position_resets_;
     }
@@ -156,31 +124,9 @@ FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
 
 FuseResult Estimator::add_tdoa(const TdoaMeasurement& m, uint32_t t_us) {
   if (config_.predict_before_update) flush_imu();
-  ScalarMeasurement s = tdoa_model(state(), m);
-  float S = 0.0f, y = 0.0f;
-  if (s.valid && !augmented_) {
-    const StateMatrix& P = ekf_.covariance();
-    S = s.H.dot((P * s.H.transpose()).transpose()) + s.variance;
-    y = s.observation - s.predicted;
-  } else if (s.valid) {
-    // The augmented filter: innovation and its variance over the full row (range-bias terms
-    // included when that state is on; zero otherwise).
-    const AugmentedMeasurement a = with_range_bias(s, aug_, m.id1, m.id0);
-    S = a.H.dot(aug_.covariance().lazyProduct(a.H.transpose()).transpose()) + s.variance;
-    y = a.m.observation - a.m.predicted;
-  }
-  if (s.valid) {
-    const float k = config_.tdoa_huber_k;
-    // The gate judges the raw innovation (add_scalar rejects it as it is); only what passes
-    // is down-weighted.
-    const bool gated_out = config_.tdoa_gate > 0.0f && y * y > config_.tdoa_gate * S;
-    if (!gated_out && S > 0.0f && k > 0.0f && y * y > k * k * S) {
-      // Huber weight w = k·√S/|y| applied as R/w: the update then moves by k·√S·sign(y)·K-ish.
-      const float ratio = std::sqrt(y * y / S) / k;
-      s.variance = s.variance * ratio + (ratio - 1.0f) * (S - s.variance);
-    }
-  }
-  return fuse_with_range_bias(Source::Tdoa, s, m.id1, m.id0, t_us);
+  // Gated on the raw innovation, then Huber-weighted (Ekf::fuse).
+  const ScalarMeasurement s = with_range_bias(tdoa_model(state(), m), ekf_, m.id1, m.id0);
+  return ekf_.fuse(s, config_.tdoa_gate, &status_[static_cast<int>(Source::Tdoa)], t_us, config_.tdoa_huber_k);
 }
 
 FuseResult Estimator::add_tof(const TofMeasurement& m, uint32_t t_us) {

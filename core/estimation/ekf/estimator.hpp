@@ -14,8 +14,8 @@ namespace landloc::est {
 enum class Source : uint8_t { Range = 0, Flow, Tof, Tdoa, AtRest };
 inline constexpr int kSourceCount = 5;
 
-// Optional bias states (ekf_core.hpp, AugmentedEkf), off by default: with both off the stock
-// 9-state filter runs, bit for bit as before. Either one on runs the augmented filter instead.
+// Optional bias states (ekf_core.hpp extra states), off by default: with both off the filter has
+// the stock nine states and costs what they cost.
 struct BiasStateConfig {
   // Accelerometer bias (body): all three axes; while flying only z is seen (the thrust-axis model
   // does not use x, y of the specific force), x and y only on the ground.
@@ -94,19 +94,15 @@ class Estimator {
   // Any scalar model (the door for later models), gated with that source's gate.
   FuseResult add_scalar(Source source, const ScalarMeasurement& m, uint32_t t_us);
 
-  // The stock 9-state filter; it is the running one unless a bias state is switched on
-  // (augmented(), then augmented_ekf() runs instead). state(), velocity_world(),
-  // position_covariance() answer for whichever runs.
+  // The filter (one for every configuration: the bias states are extra states in it).
   const Ekf& ekf() const { return ekf_; }
   Ekf& ekf() { return ekf_; }  // for offline tools and tests (e.g. a known initial velocity)
-  const NavState& state() const { return augmented_ ? aug_.state() : ekf_.state(); }
-  Eigen::Vector3f velocity_world() const { return augmented_ ? aug_.velocity_world() : ekf_.velocity_world(); }
-  Eigen::Matrix3f position_covariance() const;
-  bool augmented() const { return augmented_; }
-  const AugmentedEkf& augmented_ekf() const { return aug_; }
-  AugmentedEkf& augmented_ekf() { return aug_; }  // for offline tools and tests
+  const NavState& state() const { return ekf_.state(); }
+  Eigen::Vector3f velocity_world() const { return ekf_.velocity_world(); }
+  Eigen::Matrix3f position_covariance() const { return ekf_.position_covariance(); }
+  bool augmented() const { return ekf_.any_extra_enabled(); }  // a bias state is on
   // Estimated biases (0 when that state is off): accelerometer, body, m/s²; range, m.
-  Eigen::Vector3f accel_bias() const { return augmented_ ? aug_.accel_bias() : Eigen::Vector3f::Zero(); }
+  Eigen::Vector3f accel_bias() const { return ekf_.accel_bias(); }
   float range_bias(int anchor_id) const;
   const SourceStatus& status(Source s) const { return status_[static_cast<int>(s)]; }
   const EstimatorConfig& config() const { return config_; }
@@ -118,15 +114,10 @@ class Estimator {
   void restart_clock();
   void flush_imu();
   void enable_bias_states();
-  // Fuse `m` with range-bias terms: + b_id_plus − b_id_minus (an id < 0 or ≥ kMaxBiasAnchors: no
-  // term). Without the range-bias state it is add_scalar.
-  FuseResult fuse_with_range_bias(Source source, ScalarMeasurement m, int id_plus, int id_minus, uint32_t t_us);
 
   EstimatorConfig config_;
-  bool augmented_ = false;
   bool flying_ = false;
   Ekf ekf_;
-  AugmentedEkf aug_;
   SourceStatus status_[kSourceCount] = {};
   Eigen::Vector3f gyro_sum_ = Eigen::Vector3f::Zero();
   Eigen::Vector3f accel_sum_ = Eigen::Vector3f::Zero();

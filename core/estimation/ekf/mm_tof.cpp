@@ -4,14 +4,17 @@
 #include <cmath>
 
 namespace landloc::est {
+namespace {
+constexpr float kCosTofCone = 0.99144486f;  // cos 7.5° (kTofConeHalfAngleRad): no static initialiser in core/
+}  // namespace
 
 ScalarMeasurement tof_model(const NavState& x, const TofMeasurement& m) {
   ScalarMeasurement out;
   const Eigen::Matrix3f R = x.attitude.toRotationMatrix();
   const float r22 = R(2, 2);
   if (!(r22 > 0.1f) || !(m.distance_m < kTofMaxRangeM) || !(m.distance_m > 0.0f)) return out;
-  const float theta = std::acos(std::fmin(1.0f, r22));
-  const float a = theta - kTofConeHalfAngleRad;
+  // Tilted beyond the cone (θ > θ_cone ⇔ R22 < cos θ_cone); within it no trigonometry is needed.
+  const float a = r22 < kCosTofCone ? std::acos(r22) - kTofConeHalfAngleRad : 0.0f;
   const float c = a > 0.0f ? std::cos(a) : 1.0f;
   const float z = x.position.z();
   out.predicted = z / c;

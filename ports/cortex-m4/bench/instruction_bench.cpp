@@ -76,10 +76,10 @@ struct EkfCase {
   int fused = 0;
 };
 
-// The same predict and range update with every optional bias state switched on (AugmentedEkf,
-// 9 + 3 accelerometer + 8 range-bias states): what BiasStateConfig costs when it is used.
+// The same predict and range update with every optional bias state switched on (the same filter
+// with 9 + 3 accelerometer + 8 range-bias states): what BiasStateConfig costs when it is used.
 struct EkfBiasCase {
-  landloc::est::AugmentedEkf ekf;
+  landloc::est::Ekf ekf;
   landloc::est::ImuAverage imu;
   landloc::est::RangeMeasurement range;
   landloc::est::SourceStatus status;
@@ -152,7 +152,7 @@ int landloc_run_checks(Report& r) {
   }
 
   using namespace landloc::est;
-  static EkfCase e;  // static storage: the 9×9 covariance is 324 B, kept off the small stack
+  static EkfCase e;  // static storage: the covariance storage is 1.6 kB, kept off the small stack
   e.ekf.reset(Eigen::Vector3f(0.5f, 0.2f, 0.8f), 0.1f, Eigen::Vector3f(0.1f, 0.1f, 0.1f));
   e.imu.accel_mps2 = Eigen::Vector3f(0.1f, -0.2f, 9.81f);
   e.imu.gyro_rad_s = Eigen::Vector3f(0.01f, 0.02f, -0.01f);
@@ -182,7 +182,7 @@ int landloc_run_checks(Report& r) {
   }, &e);
   r.check(e.fused == 4, "every EKF update was fused (no early exit measured)");
 
-  static EkfBiasCase b;  // 20×20 covariance: 1.6 kB, static storage
+  static EkfBiasCase b;  // 20×20 covariance storage: 1.6 kB, static storage
   b.ekf.reset(Eigen::Vector3f(0.5f, 0.2f, 0.8f), 0.1f, Eigen::Vector3f(0.1f, 0.1f, 0.1f));
   for (int i = 0; i < 3; ++i) b.ekf.enable_extra(kBax + i, 0.0f, 0.2f, 0.002f);
   for (int k = 0; k < kMaxBiasAnchors; ++k) b.ekf.enable_extra(kRangeBias0 + k, -0.26f, 0.1f, 0.001f);
@@ -195,8 +195,8 @@ int landloc_run_checks(Report& r) {
   }, &b);
   measure(r, "ekf_bias_update_range", [](void* c) {
     EkfBiasCase& x = as<EkfBiasCase>(c);
-    const AugmentedMeasurement a = with_range_bias(range_model(x.ekf.state(), x.range), x.ekf, x.range.anchor_id, -1);
-    x.fused += x.ekf.fuse(a.m, a.H, 16.0f, &x.status, 0) == FuseResult::Fused;
+    const ScalarMeasurement a = with_range_bias(range_model(x.ekf.state(), x.range), x.ekf, x.range.anchor_id, -1);
+    x.fused += x.ekf.fuse(a, 16.0f, &x.status, 0) == FuseResult::Fused;
   }, &b);
   r.check(b.fused == 1, "the bias-state range update was fused");
 

@@ -128,7 +128,7 @@ void OotEstimator::publish() {
   const uint32_t s = sequence_.load(std::memory_order_relaxed);
   sequence_.store(s + 1, std::memory_order_relaxed);
   std::atomic_signal_fence(std::memory_order_seq_cst);
-  externalize_state(estimator_->state(), estimator_->ekf().velocity_world(), acc_g_, &published_);
+  externalize_state(estimator_->state(), estimator_->velocity_world(), acc_g_, &published_);
   std::atomic_signal_fence(std::memory_order_seq_cst);
   sequence_.store(s + 2, std::memory_order_release);
   ++counters_.published;

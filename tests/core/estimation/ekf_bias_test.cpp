@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The optional bias states (AugmentedEkf, BiasStateConfig): their Jacobians against central
+// The optional bias states (Ekf extra states, BiasStateConfig): their Jacobians against central
 // differences, that switched-off states change nothing, and that the estimated biases converge to
 // offsets injected into synthetic data.
 #include <gtest/gtest.h>
@@ -26,15 +26,22 @@ NavState sample_state() {
 // h over the augmented state: nav part perturbed like ekf_jacobian_test, bias part by value.
 void expect_augmented_jacobian(const std::function<ScalarMeasurement(const NavState&)>& model, int id_plus,
                                int id_minus) {
-  AugmentedEkf f;
+  Ekf f;
   f.set_state(sample_state());
   for (int k = 0; k < kMaxBiasAnchors; ++k) f.enable_extra(kRangeBias0 + k, -0.3f + 0.05f * static_cast<float>(k), 0.1f, 0.0f);
-  const AugmentedMeasurement a = with_range_bias(model(f.state()), f, id_plus, id_minus);
-  ASSERT_TRUE(a.m.valid);
+  const ScalarMeasurement a = with_range_bias(model(f.state()), f, id_plus, id_minus);
+  ASSERT_TRUE(a.valid);
+  // The full row: nine nav entries, then ±1 on the biases of the ids in the measurement.
+  const auto row = [&](int i) {
+    if (i < kStateDim) return a.H(i);
+    float h = 0.0f;
+    for (const ExtraTerm& t : a.extra) h += t.index == i ? t.h : 0.0f;
+    return h;
+  };
   const float e = 1e-3f;
-  for (int i = 0; i < kAugmentedStateDim; ++i) {
+  for (int i = 0; i < kMaxStateDim; ++i) {
     const auto h = [&](float d) {
-      AugmentedEkf g = f;
+      Ekf g = f;
       if (i < kStateDim) {
         NavState x = f.state();
         if (i < 3) {
@@ -50,10 +57,10 @@ void expect_augmented_jacobian(const std::function<ScalarMeasurement(const NavSt
       } else if (i >= kRangeBias0) {
         g.enable_extra(i, f.extra(i) + d, 0.1f, 0.0f);
       }
-      return with_range_bias(model(g.state()), g, id_plus, id_minus).m.predicted;
+      return with_range_bias(model(g.state()), g, id_plus, id_minus).predicted;
     };
     const float numeric = (h(e) - h(-e)) / (2 * e);
-    EXPECT_NEAR(a.H(i), numeric, 2e-3f * std::max(1.0f, std::abs(numeric))) << "state " << i;
+    EXPECT_NEAR(row(i), numeric, 2e-3f * std::max(1.0f, std::abs(numeric))) << "state " << i;
   }
 }
 
@@ -84,7 +91,7 @@ TEST(EkfBiasJacobian, AccelBiasInThePrediction) {
   for (bool thrust_only : {false, true}) {
     for (int axis = 0; axis < 3; ++axis) {
       const auto v_after = [&](float b) {
-        AugmentedEkf f;
+        Ekf f;
         f.set_state(sample_state());
         f.enable_extra(kBax + axis, b, 0.1f, 0.0f);
         f.predict(imu, dt, thrust_only);
@@ -95,20 +102,23 @@ TEST(EkfBiasJacobian, AccelBiasInThePrediction) {
       for (int i = 0; i < 3; ++i) {
         EXPECT_NEAR(numeric[i], (i == axis && seen) ? -dt : 0.0f, 2e-4f) << "axis " << axis << " row " << i;
       }
-      AugmentedEkf f;
+      Ekf f;
       f.set_state(sample_state());
       f.enable_extra(kBax + axis, 0.3f, 0.1f, 0.0f);
       f.predict(imu, dt, thrust_only);
-      EXPECT_NEAR(f.covariance()(kVx + axis, kBax + axis), seen ? -dt * 0.01f : 0.0f, 1e-7f);
+      EXPECT_NEAR(f.covariance(kVx + axis, kBax + axis), seen ? -dt * 0.01f : 0.0f, 1e-7f);
     }
   }
 }
 
-TEST(EkfBias, SwitchedOffStatesStayZeroAndTheNavStateMatchesTheStockFilter) {
-  Ekf stock;
-  AugmentedEkf aug;
-  stock.reset({0.5f, 0.2f, 0.8f}, 0.3f, {0.1f, 0.1f, 0.1f});
-  aug.reset({0.5f, 0.2f, 0.8f}, 0.3f, {0.1f, 0.1f, 0.1f});
+// Only the states switched on are in the filter: the range biases of anchors 0…3 on, a range to
+// anchor 5 (whose bias is off) moves none of them, and the states that are off keep value and
+// covariance 0.
+TEST(EkfBias, StatesThatAreOffStayOutOfTheFilter) {
+  Ekf f;
+  f.reset({0.5f, 0.2f, 0.8f}, 0.3f, {0.1f, 0.1f, 0.1f});
+  for (int k = 0; k < 4; ++k) f.enable_extra(kRangeBias0 + k, -0.2f, 0.1f, 0.001f);
+  EXPECT_EQ(f.dimension(), kStateDim + 4);
   ImuAverage imu;
   imu.gyro_rad_s = {0.05f, -0.02f, 0.1f};
   imu.accel_mps2 = {0.1f, 0.05f, 9.85f};
@@ -116,18 +126,19 @@ TEST(EkfBias, SwitchedOffStatesStayZeroAndTheNavStateMatchesTheStockFilter) {
   r.anchor_m[0] = 2.0f;
   r.anchor_m[2] = 2.5f;
   for (int k = 0; k < 200; ++k) {
-    stock.predict(imu, 0.01f);
-    aug.predict(imu, 0.01f);
+    f.predict(imu, 0.01f);
     r.distance_m = 2.9f + 0.001f * static_cast<float>(k);
-    stock.fuse(range_model(stock.state(), r), 16.0f, nullptr, 0);
-    aug.fuse(range_model(aug.state(), r), 16.0f, nullptr, 0);
+    EXPECT_EQ(f.fuse(with_range_bias(range_model(f.state(), r), f, 5, -1), 16.0f, nullptr, 0), FuseResult::Fused);
   }
-  EXPECT_LT((stock.state().position - aug.state().position).norm(), 1e-4f);
-  EXPECT_LT((stock.state().velocity - aug.state().velocity).norm(), 1e-4f);
-  for (int i = kStateDim; i < kAugmentedStateDim; ++i) {
-    EXPECT_EQ(aug.extra(i), 0.0f);
-    for (int j = 0; j < kAugmentedStateDim; ++j) EXPECT_EQ(aug.covariance()(i, j), 0.0f);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_FLOAT_EQ(f.extra(kRangeBias0 + k), -0.2f);  // nothing measured it
+    for (int j = 0; j < kStateDim; ++j) EXPECT_EQ(f.covariance(kRangeBias0 + k, j), 0.0f);
   }
+  for (int i = kRangeBias0 + 4; i < kMaxStateDim; ++i) {
+    EXPECT_EQ(f.extra(i), 0.0f);
+    for (int j = 0; j < kMaxStateDim; ++j) EXPECT_EQ(f.covariance(i, j), 0.0f);
+  }
+  for (int i = kBax; i <= kBaz; ++i) EXPECT_FALSE(f.extra_enabled(i));
 }
 
 TEST(EkfBias, DefaultConfigurationRunsTheStockFilter) {
@@ -157,9 +168,9 @@ TEST(EkfBias, InjectedOffsetsAreRecovered) {
     return Eigen::Vector3f(radius * std::cos(omega * t), radius * std::sin(omega * t), height);
   };
   e.reset_known(position(0.0f), 0.0f, 0.05f);
-  NavState x0 = e.augmented_ekf().state();
+  NavState x0 = e.ekf().state();
   x0.velocity = {0.0f, radius * omega, 0.0f};  // start on the circle: the biases, not a transient
-  e.augmented_ekf().set_state(x0);
+  e.ekf().set_state(x0);
   std::mt19937 rng(7);
   std::normal_distribution<float> noise(0.0f, 0.03f);
   int next_anchor = 0;

@@ -42,7 +42,7 @@ TEST(EkfFilter, StaysPutAtRestAndCountsPredictions) {
   EXPECT_LT((e.state().position - Eigen::Vector3f(1, 2, 0.5f)).norm(), 1e-3f);
   EXPECT_LT(e.state().velocity.norm(), 1e-3f);
   // Uncertainty grows without aiding, symmetric and positive.
-  const StateMatrix& P = e.ekf().covariance();
+  const StateMatrix P = e.ekf().nav_covariance();
   EXPECT_GT(P(kPx, kPx), 1e-4f);
   EXPECT_LT((P - P.transpose()).cwiseAbs().maxCoeff(), 1e-9f);
   Eigen::SelfAdjointEigenSolver<StateMatrix> eig(P);
@@ -189,7 +189,7 @@ TEST(EkfFilter, NeesIsConsistentOverMonteCarloRuns) {
       }
       if (k == checkpoints[c]) {
         const Eigen::Vector3f v(static_cast<float>(-r * w * std::sin(w * t)), static_cast<float>(r * w * std::cos(w * t)), 0);
-        const StateMatrix& P = e.ekf().covariance();
+        const StateMatrix P = e.ekf().nav_covariance();
         const Eigen::Vector3f ep = e.state().position - p;
         const Eigen::Vector3f ev = e.state().velocity - e.state().attitude.inverse() * v;
         nees_pos[c] += ep.dot(P.block<3, 3>(kPx, kPx).inverse() * ep) / runs;

@@ -73,13 +73,13 @@ TEST(EkfFlying, TheDragTermSlowsTheBodyVelocityOnlyWhileFlying) {
   x.velocity = {1.0f, 1.0f, 0.0f};
   flying.set_state(x);
   ground.set_state(x);
-  const float p_vv = flying.covariance()(kVx, kVx), p_dd = flying.covariance()(kDy, kDy);
+  const float p_vv = flying.covariance(kVx, kVx), p_dd = flying.covariance(kDy, kDy);
   flying.predict(hover_imu(), 0.01f, true);
   // F_vv = I − diag(b)·dt on top of the attitude coupling and the process noise:
   // P⁺(vx, vx) = (1 − b·dt)²·P_vv + (g·dt)²·P_δyδy + dt²·σ²_xy.
   const float f = 1.0f - 0.5f * 0.01f;
   const float g_dt = kGravityMps2 * 0.01f, q = 0.01f * 0.01f * 0.5f * 0.5f;
-  EXPECT_NEAR(flying.covariance()(kVx, kVx), f * f * p_vv + g_dt * g_dt * p_dd + q, 1e-8f);
+  EXPECT_NEAR(flying.covariance(kVx, kVx), f * f * p_vv + g_dt * g_dt * p_dd + q, 1e-8f);
   for (int k = 1; k < 200; ++k) flying.predict(hover_imu(), 0.01f, true);
   for (int k = 0; k < 200; ++k) ground.predict(hover_imu(), 0.01f, false);
   EXPECT_NEAR(flying.state().velocity.x(), std::exp(-0.5f * 2.0f), 0.01f);
