@@ -5,6 +5,9 @@ add_library(landloc_core STATIC
   uwb/node.cpp
   uwb/messaging.cpp
   uwb/send_frame.cpp
+  uwb/frame_auth.cpp
+  security/aes128.cpp
+  security/cmac.cpp
   uwb/ranging/twr_types.cpp
   uwb/ranging/twr_payloads.cpp
   uwb/ranging/twr_initiator.cpp

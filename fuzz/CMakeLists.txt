@@ -12,6 +12,7 @@ function(landloc_fuzzer name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 landloc_fuzzer(frame_decoder_fuzz landloc_core)
+landloc_fuzzer(frame_auth_fuzz landloc_core)
 landloc_fuzzer(scenario_parser_fuzz landloc_sim)
 landloc_fuzzer(usd_log_reader_fuzz landloc_io)
 
@@ -26,6 +27,8 @@ file(MAKE_DIRECTORY ${fuzz_artifacts})
 add_test(NAME fuzz_seed_corpus_is_current COMMAND make_seed_corpus check ${LANDLOC_FUZZ_CORPUS})
 add_test(NAME fuzz_replay_frame_decoder
          COMMAND frame_decoder_fuzz -runs=0 -artifact_prefix=${fuzz_artifacts} ${LANDLOC_FUZZ_CORPUS}/frame_decoder)
+add_test(NAME fuzz_replay_frame_auth
+         COMMAND frame_auth_fuzz -runs=0 -artifact_prefix=${fuzz_artifacts} ${LANDLOC_FUZZ_CORPUS}/frame_auth)
 add_test(NAME fuzz_replay_scenario_parser
          COMMAND scenario_parser_fuzz -runs=0 -artifact_prefix=${fuzz_artifacts} ${LANDLOC_FUZZ_CORPUS}/scenario_parser
                  ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/scenarios/faults)
@@ -43,5 +46,5 @@ add_test(NAME fuzz_replay_usd_log_reader
 if(EXISTS ${log00})
   set_tests_properties(fuzz_replay_usd_log_reader PROPERTIES FIXTURES_REQUIRED fuzz_real_seeds)
 endif()
-set_tests_properties(fuzz_seed_corpus_is_current fuzz_replay_frame_decoder fuzz_replay_scenario_parser
+set_tests_properties(fuzz_seed_corpus_is_current fuzz_replay_frame_decoder fuzz_replay_frame_auth fuzz_replay_scenario_parser
                      fuzz_replay_usd_log_reader PROPERTIES LABELS fuzz TIMEOUT 120)

@@ -21,6 +21,7 @@
 
 #include "core/swarm/swarm_messages.hpp"
 #include "core/uwb/frame.hpp"
+#include "core/uwb/frame_auth.hpp"
 #include "core/uwb/ranging/twr_payloads.hpp"
 #include "io/crc32.hpp"
 #include "io/little_endian.hpp"
@@ -96,6 +97,53 @@ Seeds frame_seeds() {
   for (size_t i = 0; i < sizeof payload; ++i) payload[i] = static_cast<uint8_t>(i);
   s.emplace_back("gen_user_message_max.bin", on_air(user_message(3, 9, payload, uwb::kMaxPayloadLength)));
   s.emplace_back("gen_user_message_empty.bin", on_air(user_message(3, 9, payload, 0)));
+  return s;
+}
+
+// Seeds of frame_auth_fuzz: mode byte, flip position, flip mask, then the frame on air, sealed
+// with the fuzz key of frame_auth_fuzz.cpp (a test constant, never a drone's key).
+Seeds frame_auth_seeds() {
+  const uint8_t key[16] = {0x66, 0x75, 0x7a, 0x7a, 0x2d, 0x6b, 0x65, 0x79, 0x2d, 0x6e, 0x6f, 0x74, 0x2d, 0x61, 0x2d, 0x6b};
+  uwb::FrameAuth tx;
+  tx.set_key(key, 3);
+  const auto sealed = [&](const uwb::Frame& f, uint8_t mode, uint8_t at, uint8_t mask) {
+    Bytes b(uwb::kMaxFrameLength, 0);
+    const size_t n = tx.seal(f, b.data(), b.size());
+    if (n == 0) std::abort();
+    b.resize(n + uwb::kFcsLength);
+    b.insert(b.begin(), {mode, at, mask});
+    return b;
+  };
+  Seeds s;
+  uwb::Frame poll = frame(1, 12);
+  uwb::PollPayload p;
+  p.sequence = 9;
+  p.has_position = true;
+  p.position_mm[0] = 1500;
+  p.position_mm[1] = -2000;
+  uwb::encode_poll(p, &poll);
+  s.emplace_back("gen_poll_coords.bin", sealed(poll, 0, 0, 0));
+  s.emplace_back("gen_poll_coords_replayed.bin", sealed(poll, 1, 0, 0));
+  s.emplace_back("gen_poll_coords_flipped.bin", sealed(poll, 3, 7, 0x10));
+  uint8_t payload[uwb::kMaxPayloadLength] = {};
+  uint8_t n = swarm::encode_md_count(3, payload);
+  s.emplace_back("gen_md_count.bin", sealed(user_message(0, uwb::kBroadcastId, payload, n), 1, 4, 0x01));
+  const float xyz[4][3] = {{0, 0, 0.5f}, {4, 0, 0.5f}, {0, 4, 0.5f}, {4, 4, 0.5f}};
+  n = swarm::encode_asl_coordinates(xyz, 4, payload);
+  s.emplace_back("gen_asl_coordinates.bin", sealed(user_message(0, uwb::kBroadcastId, payload, n), 2, 200, 0x80));
+  s.emplace_back("gen_user_message_max.bin",
+                 sealed(user_message(3, 9, payload, static_cast<uint8_t>(uwb::kMaxAuthPayloadLength)), 0, 0, 0));
+  Bytes plain = on_air(poll);  // a trusted type without its trailer
+  plain.insert(plain.begin(), {0, 0, 0});
+  s.emplace_back("gen_poll_coords_plain.bin", plain);
+  Bytes cut = sealed(poll, 0, 0, 0);
+  cut.resize(cut.size() - 9);  // trailer cut short
+  s.emplace_back("gen_poll_coords_truncated.bin", cut);
+  uwb::Frame response = frame(12, 1);
+  uwb::ResponsePayload r;
+  r.sequence = 9;
+  uwb::encode_response(r, &response);
+  s.emplace_back("gen_response_plain.bin", sealed(response, 1, 0, 0));
   return s;
 }
 
@@ -221,7 +269,7 @@ bool write_file(const std::filesystem::path& p, const Bytes& b) {
 }
 
 std::vector<std::pair<std::string, Seeds>> all_seeds() {
-  return {{"frame_decoder", frame_seeds()}, {"usd_log_reader", usd_log_seeds()}};
+  return {{"frame_decoder", frame_seeds()}, {"frame_auth", frame_auth_seeds()}, {"usd_log_reader", usd_log_seeds()}};
 }
 
 int write_all(const std::filesystem::path& root) {

@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${LANDLOC_FUZZ_SECONDS:-60}
-targets=${LANDLOC_FUZZ_TARGETS:-"frame_decoder scenario_parser usd_log_reader"}
+targets=${LANDLOC_FUZZ_TARGETS:-"frame_decoder frame_auth scenario_parser usd_log_reader"}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake --preset fuzz "${launcher[@]}" >/dev/null
@@ -31,6 +31,7 @@ for t in $targets; do
   args=()
   case $t in
     frame_decoder) args=(-max_len=128) ;;  # 127-byte frames, one more to reach TooLong
+    frame_auth) args=(-max_len=131) ;;     # mode + flip position + mask, then a frame
     scenario_parser)
       args=(-max_len=4096 -dict=fuzz/scenario_parser.dict)
       cp scenarios/*.yaml scenarios/faults/*.yaml "$corpus"/ ;;

@@ -12,6 +12,8 @@ add_library(landloc_sim STATIC
   uwb/medium.cpp
   uwb/sim_radio.cpp
   uwb/foreign_transmitter.cpp
+  uwb/attacker.cpp
+  mission_security.cpp
   uwb/uwb_device.cpp
   uwb/tdma_poller.cpp
   drone.cpp

@@ -8,6 +8,7 @@
 
 #include "core/swarm/anchor_drone.hpp"
 #include "core/swarm/tdma_schedule.hpp"
+#include "sim/mission_security.hpp"
 #include "sim/paper_layout.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
 
@@ -67,6 +68,10 @@ MissionResult run_mission(const MissionConfig& cfg) {
     out.error = "faults.late_md_join_s needs at least 2 mission-drones (the last one joins late)";
     return out;
   }
+  if (cfg.security.enabled && !cfg.security.has_key) {
+    out.error = "security.enabled needs security.key_hex (the swarm's 128-bit key)";
+    return out;
+  }
   UwbTestbed bed(cfg.channel, cfg.seed);
   EventQueue& q = bed.queue();
   Rng rng = Rng::stream(cfg.seed, {0x3155105});
@@ -84,6 +89,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     foreign->start();
   }
 
+  MissionSecurity security(cfg, q, bed.medium());
   // --- Anchors ---
   std::vector<std::unique_ptr<Drone>> ad_drones;
   std::vector<UwbDevice*> anchors(m, nullptr);
@@ -119,6 +125,8 @@ MissionResult run_mission(const MissionConfig& cfg) {
     anchors[i] = ad_drones.back()->uwb();
     ad_drones.back()->start();
   }
+  for (UwbDevice* a : anchors) security.add(a);
+  security.start_attacker(m, kFirstMdId, n);
 
   // --- Getting the ADs to their landing points ---
   double t_serve = 0.5;
@@ -180,6 +188,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     out.asl = asl[out.asl_leader]->timings();
     if (asl_failed) {
       out.error = "anchor self-localization did not complete";
+      out.security = security.outcome();
       return out;
     }
     // Each AD takes its ASL position as its estimate; the frame is the leader's nominal take-off
@@ -242,6 +251,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
   anchors[first_live]->arm_timeout(serve[first_live]->start(anchors[first_live]->radio()));
   const double t_serving = to_seconds(q.now());
   out.serving_from_s = t_serving;
+  if (cfg.security.reboot_after_s >= 0.0) security.schedule_reboot(anchors[first_live], t_serving + cfg.security.reboot_after_s);
   if (f.ad_failure_index >= 0 && !out.ads[f.ad_failure_index].failed) {
     q.schedule_at(from_seconds(t_serving + f.ad_failure_after_s), [&out, &anchors, &f] {
       anchors[f.ad_failure_index]->fail();
@@ -273,6 +283,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     c.uwb = u;
     mds.push_back(std::make_unique<Drone>(q, &bed.medium(), c, cfg.seed));
     Drone* d = mds.back().get();
+    security.add(d->uwb());
     std::vector<double>* times = &out.mds[j].ranges_from_ad0_s;
     const auto lead_id = static_cast<uint8_t>(first_live);  // the serving leader: AD0, or its successor
     d->uwb()->on_result = [d, times, &q, lead_id](const uwb::RangeResult& r) {
@@ -342,6 +353,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     out.mds[j].ranges = mds[j]->ranges_received();
   }
   out.sim_seconds = to_seconds(q.now());
+  out.security = security.outcome();
   return out;
 }
 

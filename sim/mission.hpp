@@ -5,6 +5,7 @@
 // EKF; anchor positions reach the mission-drones only through the ranging frames.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "core/swarm/asl/asl_role.hpp"
 #include "sim/drone.hpp"
 #include "sim/uwb/channel_model.hpp"
+#include "sim/uwb/attacker.hpp"
 #include "sim/uwb/foreign_transmitter.hpp"
 
 namespace landloc::sim {
@@ -30,6 +32,36 @@ struct FaultConfig {
   int ad_failure_index = -1;       // ≥ 0: this AD dies after landing …
   double ad_failure_after_s = 5.0; // … this long after the ADs start serving
   bool asl_leader_failure = false; // AD0 dies after take-off, before the anchor self-localization
+  // An attacker who speaks the protocol (issue 18; rate_hz 0: none). The mission fills in the
+  // swarm's ids and whether its forgeries carry a (wrong-key) trailer (when security is on).
+  AttackerConfig attacker{};
+};
+
+// Frame authentication (issue 18, core/uwb/frame_auth.hpp). Off by default.
+struct SecurityConfig {
+  bool enabled = false;
+  bool has_key = false;
+  std::array<uint8_t, 16> key{};
+  // ≥ 0: AD0's authentication state reboots this long after the ADs start serving (next epoch,
+  // counter 0, senders forgotten), as a power-cycled Loco deck's would.
+  double reboot_after_s = -1.0;
+};
+
+// What authentication did over the mission, summed over every device.
+struct SecurityOutcome {
+  bool enabled = false;
+  uint64_t sealed = 0, accepted = 0;
+  uint64_t rejected[uwb::kAuthRejectCount] = {};
+  uint64_t false_rejections = 0;   // genuine frames rejected (must be 0)
+  uint64_t attacker_accepted = 0;  // forged attacker frames that passed authentication (must be 0)
+  uint64_t attacker_rejected = 0;
+  uint64_t attacker_taken = 0;     // attacker frames a node acted on (with security off: the harm)
+  uint64_t forgeries_taken = 0;    // … of them forged trusted frames (with security on: must be 0)
+  uint64_t untrusted_forgeries_taken = 0;  // forged plain ranging frames taken (Finals; README "Security")
+  uint64_t replays_accepted = 0;   // replays of frames the receiver had never got (genuine, late)
+  AttackerCounters attacker{};
+  bool attacker_active = false;
+  bool rebooted = false;
 };
 
 struct MissionConfig {
@@ -57,6 +89,7 @@ struct MissionConfig {
   uint16_t asl_measurements_per_pair = 100;  // n_meas, paper §IV-C
   bool record_md_sensors = false;  // keep each MD's sensor streams (for --usd-logs)
   FaultConfig faults{};
+  SecurityConfig security{};
 };
 
 struct AdOutcome {
@@ -89,6 +122,7 @@ struct MissionResult {
   bool asl_ran = false;
   swarm::AslTimings asl{};
   double sim_seconds = 0.0;
+  SecurityOutcome security{};
 };
 
 MissionResult run_mission(const MissionConfig& config);

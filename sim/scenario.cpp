@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cctype>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -152,7 +153,8 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
   }
   Reader in(file_name);
   MissionConfig& c = r.config;
-  in.only_keys(root, "", {"system", "mission_drones", "seed", "circle", "anchors", "tdma", "asl", "channel", "faults"});
+  in.only_keys(root, "", {"system", "mission_drones", "seed", "circle", "anchors", "tdma", "asl", "channel", "faults",
+                        "security"});
   const YAML::Node sys = root["system"];
   if (!sys) {
     in.fail(root, "system", "missing (ideal-landing, automatic-landing, self-localizing or lps)");
@@ -203,7 +205,7 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
   if (in.section(root, "faults", &s)) {
     FaultConfig& f = c.faults;
     in.only_keys(s, "faults", {"crystal_ppm_max", "foreign_frames_hz", "foreign_kind", "late_md_join_s", "ad_failure",
-                               "asl_leader_failure"});
+                               "asl_leader_failure", "attacker"});
     in.number(s, "faults", "crystal_ppm_max", 0.0, 200.0, &f.crystal_ppm_max);
     in.number(s, "faults", "foreign_frames_hz", 0.0, 20000.0, &f.foreign_frames_hz);
     if (const YAML::Node k = s["foreign_kind"]) {
@@ -229,6 +231,28 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
       in.number(a, "faults.ad_failure", "after_s", 0.0, 600.0, &f.ad_failure_after_s);
     }
     in.boolean(s, "faults", "asl_leader_failure", &f.asl_leader_failure);
+    YAML::Node atk;
+    if (in.section(s, "attacker", &atk, "faults")) {
+      in.only_keys(atk, "faults.attacker", {"rate_hz", "kinds"});
+      if (!atk["rate_hz"]) in.fail(atk, "faults.attacker.rate_hz", "missing (frames per second the attacker sends)");
+      in.number(atk, "faults.attacker", "rate_hz", 0.1, 5000.0, &f.attacker.rate_hz);
+      if (const YAML::Node k = atk["kinds"]) {
+        const char* const expected = "must be a list of replay, forge-coordinates, md-count, asl";
+        if (!k.IsSequence() || k.size() == 0) {
+          in.fail(k, "faults.attacker.kinds", expected);
+        } else {
+          f.attacker.kinds = 0;
+          for (const YAML::Node& e : k) {
+            AttackKind kind{};
+            if (!e.IsScalar() || !parse_attack_kind(e.Scalar(), &kind)) {
+              in.fail(e, "faults.attacker.kinds", std::string(expected) + ", got '" + (e.IsScalar() ? e.Scalar() : "a non-scalar") + "'");
+              break;
+            }
+            f.attacker.kinds = static_cast<uint8_t>(f.attacker.kinds | (1u << static_cast<int>(kind)));
+          }
+        }
+      }
+    }
     if (!in.failed() && f.asl_leader_failure && c.system != System::SelfLocalizing) {
       in.fail(s["asl_leader_failure"], "faults.asl_leader_failure", "needs system: self-localizing (only it runs the ASL)");
     }
@@ -237,6 +261,29 @@ ScenarioResult parse_scenario(const std::string& yaml_text, const std::string& f
     }
     if (!in.failed() && f.late_md_join_s >= 0.0 && c.mission_drones < 2) {
       in.fail(s["late_md_join_s"], "faults.late_md_join_s", "needs mission_drones ≥ 2 (the last one joins late)");
+    }
+  }
+  if (in.section(root, "security", &s)) {
+    SecurityConfig& sec = c.security;
+    in.only_keys(s, "security", {"enabled", "key_hex", "reboot_after_s"});
+    in.boolean(s, "security", "enabled", &sec.enabled);
+    if (const YAML::Node k = s["key_hex"]) {
+      const std::string hex = k.IsScalar() ? k.Scalar() : std::string();
+      bool good = k.IsScalar() && hex.size() == 32;
+      for (size_t i = 0; good && i < 32; i += 2) {
+        const auto digit = [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)) != 0; };
+        good = digit(hex[i]) && digit(hex[i + 1]);
+        if (good) sec.key[i / 2] = static_cast<uint8_t>(std::stoi(hex.substr(i, 2), nullptr, 16));
+      }
+      if (!good) {
+        in.fail(k, "security.key_hex", "must be 32 hexadecimal digits (a 128-bit key), as a quoted string");
+      } else {
+        sec.has_key = true;
+      }
+    }
+    in.number(s, "security", "reboot_after_s", 0.0, 600.0, &sec.reboot_after_s);
+    if (!in.failed() && sec.enabled && !sec.has_key) {
+      in.fail(s, "security.key_hex", "missing: security.enabled needs the swarm's 128-bit key (32 hex digits)");
     }
   }
   if (in.failed()) {

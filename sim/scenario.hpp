@@ -13,7 +13,9 @@
 //              nlos_probability: 0.002, nlos_excess_mean_m: 0.1, packet_loss: 0.01,
 //              flight_error_sigma_m: 0.10, flight_error_length_m: 0.45}
 //   faults:   {crystal_ppm_max: 10, foreign_frames_hz: 0, foreign_kind: mixed,   # all optional
-//              late_md_join_s: 8, ad_failure: {index: 2, after_s: 5}, asl_leader_failure: false}
+//              late_md_join_s: 8, ad_failure: {index: 2, after_s: 5}, asl_leader_failure: false,
+//              attacker: {rate_hz: 200, kinds: [replay, forge-coordinates, md-count, asl]}}
+//   security: {enabled: false, key_hex: "<32 hex digits>", reboot_after_s: 10}   # issue 18
 #pragma once
 
 #include <string>

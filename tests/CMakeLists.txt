@@ -27,6 +27,7 @@ add_executable(landloc_tests
 file(GLOB LANDLOC_AREA_TESTS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/estimation/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/core/swarm/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/security/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/vehicle/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/sensors/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*_test.cpp
@@ -53,7 +54,7 @@ set_tests_properties(plot_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # The fault scenarios (issue 7): whole missions under packet loss, NLOS, clock offsets, foreign
 # traffic, a late MD and dead ADs; ctest label `fault`.
-add_executable(landloc_fault_tests faults/fault_scenarios_test.cpp)
+add_executable(landloc_fault_tests faults/fault_scenarios_test.cpp faults/attacker_scenarios_test.cpp)
 target_link_libraries(landloc_fault_tests PRIVATE landloc_sim GTest::gtest GTest::gtest_main)
 target_compile_definitions(landloc_fault_tests PRIVATE LANDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(landloc_fault_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fault)

@@ -3,7 +3,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # The per-mission metrics and their aggregation: shared by the CLI and the tests that assert on
 # the same figures the CLI prints.
-add_library(landloc_experiment STATIC experiment.cpp)
+add_library(landloc_experiment STATIC experiment.cpp security_report.cpp)
 target_include_directories(landloc_experiment PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(landloc_experiment PUBLIC landloc_sim landloc_eval nlohmann_json::nlohmann_json)
 add_executable(landloc main.cpp faults_command.cpp rates_command.cpp output_files.cpp)

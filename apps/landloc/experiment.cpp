@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "apps/landloc/experiment.hpp"
 
+#include "apps/landloc/security_report.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -186,6 +188,7 @@ nlohmann::json summary_json(const sim::MissionResult& r, const RunMetrics& m) {
   }
   j["mission_drones_detail"] = mds;
   j["sim_seconds"] = r.sim_seconds;
+  if (has_security_report(r.security)) j["security"] = security_json(r.security);
   return j;
 }
 

@@ -13,6 +13,7 @@
 #include "apps/landloc/experiment.hpp"
 #include "apps/landloc/output_files.hpp"
 #include "apps/landloc/parallel_runs.hpp"
+#include "apps/landloc/security_report.hpp"
 #include "eval/statistics.hpp"
 #include "sim/scenario.hpp"
 
@@ -32,6 +33,7 @@ struct Case {
 struct Outcome {
   std::optional<RunMetrics> metrics;
   std::string error;
+  sim::SecurityOutcome security;
 };
 
 nlohmann::json stat_or_null(const std::vector<double>& v) {
@@ -74,6 +76,7 @@ int faults_command(const FaultsOptions& o) {
     cfg.seed += rest / 2;
     const sim::MissionResult r = sim::run_mission(cfg);
     out[k].metrics = measure(r, &out[k].error);
+    out[k].security = r.security;
     std::lock_guard<std::mutex> lock(print);
     std::fprintf(stderr, "\r[%3zu/%zu] %-26s", ++done, out.size(), c.name.c_str());
   });
@@ -108,6 +111,31 @@ int faults_command(const FaultsOptions& o) {
                 sim::to_string(cases[i].faulty.system), cs, fs, ratio, worst, r ? 1e3 * r->mean : 0.0, faulty.size(),
                 o.repetitions);
     for (const auto& why : reasons) std::printf("    stopped: %s\n", why.c_str());
+    // The attacker rows (issue 18): its frames, what the swarm acted on, rejections per reason.
+    sim::SecurityOutcome sec;
+    bool any_security = false;
+    for (size_t rest = 0; rest < per_case; rest += 2) {
+      const sim::SecurityOutcome& x = out[i * per_case + rest].security;
+      if (!has_security_report(x)) continue;
+      any_security = true;
+      sec.enabled = x.enabled;
+      sec.attacker_active = sec.attacker_active || x.attacker_active;
+      sec.sealed += x.sealed;
+      sec.accepted += x.accepted;
+      for (size_t q = 0; q < uwb::kAuthRejectCount; ++q) sec.rejected[q] += x.rejected[q];
+      sec.false_rejections += x.false_rejections;
+      sec.attacker_accepted += x.attacker_accepted;
+      sec.attacker_rejected += x.attacker_rejected;
+      sec.attacker_taken += x.attacker_taken;
+      sec.forgeries_taken += x.forgeries_taken;
+      sec.untrusted_forgeries_taken += x.untrusted_forgeries_taken;
+      sec.attacker.finals_sent += x.attacker.finals_sent;
+      sec.replays_accepted += x.replays_accepted;
+      sec.rebooted = sec.rebooted || x.rebooted;
+      sec.attacker.recorded += x.attacker.recorded;
+      for (int q = 0; q < sim::kAttackKindCount; ++q) sec.attacker.sent[q] += x.attacker.sent[q];
+    }
+    if (sec.attacker_active) std::printf("    %s\n", security_line(sec).c_str());
     rows.push_back({{"fault", cases[i].name},
                     {"system", sim::to_string(cases[i].faulty.system)},
                     {"mission_drones", cases[i].faulty.mission_drones},
@@ -118,6 +146,7 @@ int faults_command(const FaultsOptions& o) {
                     {"max_error_m", worst},
                     {"round_period_s", r ? nlohmann::json(r->mean) : nlohmann::json(nullptr)},
                     {"stopped", reasons}});
+    if (any_security) rows.back()["security"] = security_json(sec);
   }
   std::string error;
   if (!make_directory(o.out_dir, &error)) return fail(error);

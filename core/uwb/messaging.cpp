@@ -32,7 +32,8 @@ MessageStatus Messenger::transmit(Radio& radio, uint8_t dst, const uint8_t* payl
   frame.payload_length = length;
   for (uint8_t i = 0; i < length; ++i) frame.payload[i] = payload[i];
   radio.idle();
-  const RadioStatus status = send_frame(radio, frame, tx_options(delayed, tx_time_ticks, wait, rx_delay_uus, timeout_uus));
+  const RadioStatus status = send_frame(radio, frame, tx_options(delayed, tx_time_ticks, wait, rx_delay_uus, timeout_uus),
+                                        node_.auth());
   if (status == RadioStatus::Late) {
     node_.resume(radio);
     return MessageStatus::TxLate;

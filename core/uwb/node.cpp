@@ -42,10 +42,16 @@ TimeoutUs Node::on_event(Radio& radio, const RadioEvent& event) {
   if (event.type == RadioEventType::RxGood) {
     ++counters_.rx_frames;
     Frame frame;
-    const DecodeStatus status = decode_frame(event.data, event.frame_length, &frame);
-    if (status != DecodeStatus::Ok) {
-      ++counters_.decode_errors[static_cast<uint8_t>(status)];
-      return ignore_frame(radio);
+    if (auth_ != nullptr) {
+      const OpenResult opened = auth_->open(event.data, event.frame_length, &frame);
+      if (opened.status == OpenStatus::DecodeError) ++counters_.decode_errors[static_cast<uint8_t>(opened.decode)];
+      if (opened.status != OpenStatus::Ok) return ignore_frame(radio);  // rejections: auth_->counters()
+    } else {
+      const DecodeStatus status = decode_frame(event.data, event.frame_length, &frame);
+      if (status != DecodeStatus::Ok) {
+        ++counters_.decode_errors[static_cast<uint8_t>(status)];
+        return ignore_frame(radio);
+      }
     }
     if (monitor_ != nullptr) monitor_->on_frame_heard(frame, event);
     if (!is_for(frame, id_)) {

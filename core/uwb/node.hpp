@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "core/uwb/frame.hpp"
+#include "core/uwb/frame_auth.hpp"
 #include "core/uwb/radio.hpp"
 
 namespace landloc::uwb {
@@ -91,6 +92,11 @@ class Node final : public EventHandler {
 
   const NodeCounters& counters() const { return counters_; }
 
+  // Frame authentication (frame_auth.hpp): when set, trusted frames go out sealed (send_frame
+  // with auth()) and come in only verified; rejected frames are counted there and ignored here.
+  void set_auth(FrameAuth* auth) { auth_ = auth; }
+  FrameAuth* auth() const { return auth_; }
+
  private:
   TimeoutUs ignore_frame(Radio& radio);
 
@@ -100,6 +106,7 @@ class Node final : public EventHandler {
   Protocol* handlers_[kFrameTypeCount] = {};
   Protocol* owner_ = nullptr;
   FrameMonitor* monitor_ = nullptr;
+  FrameAuth* auth_ = nullptr;
   NodeCounters counters_{};
 };
 

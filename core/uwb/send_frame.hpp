@@ -3,12 +3,14 @@
 #pragma once
 
 #include "core/uwb/frame.hpp"
+#include "core/uwb/frame_auth.hpp"
 #include "core/uwb/radio.hpp"
 
 namespace landloc::uwb {
 
 // `options` gives delayed TX / wait-for-response settings; its data and length are ignored.
-RadioStatus send_frame(Radio& radio, const Frame& frame, TxRequest options);
+// With `auth` (the node's Node::auth()), a trusted frame goes out authenticated.
+RadioStatus send_frame(Radio& radio, const Frame& frame, TxRequest options, FrameAuth* auth = nullptr);
 
 // Options for a TX at `tx_time_ticks` (when `delayed`) that optionally opens a receive window.
 inline TxRequest tx_options(bool delayed, uint64_t tx_time_ticks, bool wait_for_response, uint32_t rx_delay_uus,

@@ -13,3 +13,4 @@ landloc_mcu_program(mds SOURCES programs/mds_check.cpp)
 landloc_mcu_program(ekf_snippet SOURCES programs/ekf_snippet_check.cpp
   GENERATOR programs/log00_snippet_gen.cpp GENERATOR_SOURCES io
   INPUT ${LANDLOC_SHARED_DATA}/util/twr-static-0607-log00/log00 HEADER log00_snippet.hpp)
+landloc_mcu_program(cmac SOURCES programs/cmac_check.cpp)

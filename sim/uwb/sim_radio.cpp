@@ -260,6 +260,7 @@ void SimRadio::on_arrival_end(const std::shared_ptr<const Arrival>& arrival) {
       ((1.0 + arrival->tx->sender_clock_ppm * 1e-6) / (1.0 + config_.crystal_ppm * 1e-6) - 1.0) * 1e6 +
       rng_.normal(0.0, config_.clock_offset_estimate_sigma_ppm);
   ev.quality.clock_offset_ppm = static_cast<float>(offset);
+  pending_sender_key_ = arrival->tx->sender_key;
   deliver(ev, queue_.now(), arrival->tx->bytes.data(), arrival->tx->frame_length);
 }
 
@@ -271,8 +272,10 @@ void SimRadio::deliver(uwb::RadioEvent event, SimTime at, const uint8_t* data, u
   std::array<uint8_t, uwb::kMaxFrameLength> buffer{};
   if (data != nullptr) std::copy(data, data + length, buffer.begin());
   event.frame_length = length;
-  auto hand_over = [this, event, buffer]() mutable {
+  const uint32_t sender = data != nullptr ? pending_sender_key_ : 0;
+  auto hand_over = [this, event, buffer, sender]() mutable {
     if (event.frame_length > 0) event.data = buffer.data();
+    delivered_sender_key_ = sender;
     if (sink_) sink_(event);
   };
   static_assert(sizeof(hand_over) <= EventAction::kInline, "kept inside the event, not on the heap");

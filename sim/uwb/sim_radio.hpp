@@ -99,6 +99,10 @@ class SimRadio final : public uwb::Radio, public AirReceiver {
   bool receiving() const { return rx_on_; }
   bool transmitting() const { return tx_ != nullptr; }
   const SimRadioConfig& config() const { return config_; }
+  // The air key of the sender of the frame being handed to the event sink (RxGood only; 0
+  // otherwise): lets the simulator tell an attacker's frame from a genuine one, which no
+  // firmware can.
+  uint32_t delivered_sender_key() const { return delivered_sender_key_; }
 
  private:
   struct PendingTx;
@@ -136,6 +140,8 @@ class SimRadio final : public uwb::Radio, public AirReceiver {
   bool sleeping_ = false;
   SimTime awake_at_ = 0;
   SimTime last_delivery_ = 0;
+  uint32_t pending_sender_key_ = 0;
+  uint32_t delivered_sender_key_ = 0;
 };
 
 }  // namespace landloc::sim

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "sim/uwb/uwb_device.hpp"
 
+#include "sim/uwb/attacker.hpp"
+
 namespace landloc::sim {
 namespace {
 SimRadioConfig keyed(const UwbDeviceConfig& c) {
@@ -24,7 +26,51 @@ UwbDevice::UwbDevice(EventQueue& queue, Medium& medium, const UwbDeviceConfig& c
 void UwbDevice::handle(const uwb::RadioEvent& event) {
   if (failed_) return;  // events already on their way to the software find it dead
   uwb::EventHandler& h = handler_ != nullptr ? *handler_ : static_cast<uwb::EventHandler&>(node_);
-  arm(h.on_event(radio_, event));
+  if (event.type != uwb::RadioEventType::RxGood) {
+    arm(h.on_event(radio_, event));
+    return;
+  }
+  const uint32_t sender = radio_.delivered_sender_key();
+  const bool hostile = is_attacker_air_key(sender);
+  const bool replay = sender == kAttackerAirKey + static_cast<uint32_t>(AttackKind::Replay);
+  const uint32_t dispatched = node_.counters().dispatched;
+  const uint32_t accepted = auth_ ? auth_->counters().accepted : 0;
+  const uint32_t rejected = auth_ ? auth_->counters().total_rejected() : 0;
+  const uwb::TimeoutUs next = h.on_event(radio_, event);
+  const uint32_t now_rejected = auth_ ? auth_->counters().total_rejected() : 0;
+  if (hostile) {
+    const uint32_t taken = node_.counters().dispatched - dispatched;
+    const uint32_t passed = auth_ ? auth_->counters().accepted - accepted : 0;
+    tally_.attacker_taken += taken;
+    const bool trusted = event.data != nullptr && event.frame_length > 3 &&
+                         uwb::is_known_frame_type(static_cast<uint8_t>(event.data[3] & ~uwb::kAuthFlag)) &&
+                         uwb::is_trusted_frame_type(static_cast<uwb::FrameType>(event.data[3] & ~uwb::kAuthFlag));
+    if (!replay && trusted) tally_.forgeries_taken += taken;
+    if (!replay && !trusted) tally_.untrusted_forgeries_taken += taken;
+    if (replay) {
+      tally_.replays_accepted += passed;
+    } else {
+      tally_.attacker_accepted += passed;
+    }
+    tally_.attacker_rejected += now_rejected - rejected;
+  } else {
+    tally_.false_rejections += now_rejected - rejected;
+  }
+  arm(next);
+}
+
+void UwbDevice::enable_security(const uint8_t key[16], uint8_t epoch) {
+  if (auth_ == nullptr) auth_ = std::make_unique<uwb::FrameAuth>();
+  for (int i = 0; i < 16; ++i) key_[i] = key[i];
+  auth_->set_key(key_, epoch);
+  node_.set_auth(auth_.get());
+}
+
+void UwbDevice::reboot_security() {
+  if (auth_ == nullptr) return;
+  const uint8_t next_epoch = static_cast<uint8_t>(auth_->epoch() + 1);
+  auth_->set_key(key_, next_epoch);
+  auth_->forget_senders();
 }
 
 void UwbDevice::fail() {

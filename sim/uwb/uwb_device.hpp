@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/uwb/frame_auth.hpp"
 #include "core/uwb/messaging.hpp"
 #include "core/uwb/node.hpp"
 #include "core/uwb/ranging/twr_initiator.hpp"
@@ -22,6 +23,17 @@ struct UwbDeviceConfig {
   SimRadioConfig radio{};  // radio.air_key defaults to the id when left 0
   uwb::TwrConfig twr{};
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+// What the simulator, which knows who really sent each frame, sees of frame authentication.
+struct SecurityTally {
+  uint32_t false_rejections = 0;   // genuine frames (not the attacker's) the node rejected
+  uint32_t attacker_accepted = 0;  // authenticated frames from the attacker the node accepted (forged: must be 0)
+  uint32_t attacker_rejected = 0;
+  uint32_t attacker_taken = 0;     // attacker frames handed to a protocol (with or without security)
+  uint32_t forgeries_taken = 0;    // … of them forged trusted frames: with security, always 0
+  uint32_t untrusted_forgeries_taken = 0;  // … forged plain ranging frames (a Final racing the genuine one)
+  uint32_t replays_accepted = 0;   // replays that passed authentication (frames the node never got)
 };
 
 struct ReceivedMessage {
@@ -59,6 +71,14 @@ class UwbDevice final : public uwb::RangingObserver, public uwb::MessageObserver
   void fail();
   bool failed() const { return failed_; }
 
+  // Frame authentication with the swarm key; `epoch` is the device's boot number. A reboot
+  // (reboot_security) keeps the key, starts the next epoch at counter 0 and forgets every
+  // sender's last counter, as a real power cycle does.
+  void enable_security(const uint8_t key[16], uint8_t epoch);
+  void reboot_security();
+  const uwb::FrameAuth* auth() const { return auth_.get(); }
+  const SecurityTally& security_tally() const { return tally_; }
+
   // Everything this device's stack reported, in order.
   const std::vector<uwb::RangeResult>& results() const { return results_; }
   const std::vector<ReceivedMessage>& messages() const { return messages_; }
@@ -86,6 +106,9 @@ class UwbDevice final : public uwb::RangingObserver, public uwb::MessageObserver
   uwb::EventHandler* handler_ = nullptr;
   EventId timer_ = kNoEvent;
   bool failed_ = false;
+  std::unique_ptr<uwb::FrameAuth> auth_;
+  uint8_t key_[16] = {};
+  SecurityTally tally_{};
   std::vector<uwb::RangeResult> results_;
   std::vector<ReceivedMessage> messages_;
   std::vector<uwb::MessageStatus> wait_outcomes_;

@@ -121,6 +121,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system: lps\nfaults:\n  asl_leader_failure: yes please\n", "faults.asl_leader_failure", 3},
         BadCase{"system: lps\nfaults:\n  asl_leader_failure: true\n", "faults.asl_leader_failure", 3},  // no ASL in LPS
         BadCase{"system: lps\nmission_drones: 1\nfaults:\n  late_md_join_s: 5\n", "faults.late_md_join_s", 4},
+        // Issue 18: the key, the attacker.
+        BadCase{"system: lps\nsecurity:\n  enabled: true\n", "security.key_hex", 3},  // enabled without a key
+        BadCase{"system: lps\nsecurity:\n  key_hex: \"0011\"\n", "security.key_hex", 3},  // too short
+        BadCase{"system: lps\nsecurity:\n  key_hex: \"000102030405060708090a0b0c0d0eZZ\"\n", "security.key_hex", 3},
+        BadCase{"system: lps\nsecurity:\n  key_hex: [1, 2]\n", "security.key_hex", 3},
+        BadCase{"system: lps\nsecurity:\n  enabled: maybe\n", "security.enabled", 3},
+        BadCase{"system: lps\nsecurity:\n  key: \"00\"\n", "security.key", 3},  // unknown key
+        BadCase{"system: lps\nsecurity:\n  reboot_after_s: -1\n", "security.reboot_after_s", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: {kinds: [replay]}\n", "faults.attacker.rate_hz", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: {rate_hz: 0}\n", "faults.attacker.rate_hz", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: {rate_hz: 10, kinds: [jam]}\n", "faults.attacker.kinds", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: {rate_hz: 10, kinds: replay}\n", "faults.attacker.kinds", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: {rate_hz: 10, kinds: []}\n", "faults.attacker.kinds", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: 5\n", "faults.attacker", 3},
         BadCase{"- system: lps\n", "map", 1},                                             // not a map at all
         BadCase{"system: lps\ncircle: {radius_m: 1.5\n", "YAML", 3},  // broken YAML: where the parser stopped
         // Found by fuzz/scenario_parser_fuzz.cpp: a map as a key used to end the program.

@@ -32,7 +32,8 @@ StartResult TwrInitiator::start(Radio& radio, uint8_t peer, TwrMethod method, co
   frame.dst = peer;
   encode_poll(poll, &frame);
   radio.idle();  // leave listening mode before transmitting
-  if (send_frame(radio, frame, tx_options(false, 0, true, config_.rx_delay_uus, config_.rx_timeout_uus)) !=
+  if (send_frame(radio, frame, tx_options(false, 0, true, config_.rx_delay_uus, config_.rx_timeout_uus),
+                 node_.auth()) !=
       RadioStatus::Ok) {
     node_.release(this);
     node_.resume(radio);
@@ -94,7 +95,7 @@ TimeoutUs TwrInitiator::on_response(Radio& radio, const Frame& frame, const Radi
   const bool report_back = method_ == TwrMethod::DoubleSided4;
   encode_final(final_msg, report_back, &out);
   const TxRequest tx = tx_options(true, programmed, report_back, config_.rx_delay_uus, config_.rx_timeout_uus);
-  if (send_frame(radio, out, tx) != RadioStatus::Ok) return finish(radio, RangeStatus::TxLate, false, 0, 0);
+  if (send_frame(radio, out, tx, node_.auth()) != RadioStatus::Ok) return finish(radio, RangeStatus::TxLate, false, 0, 0);
   state_ = State::AwaitFinalTx;
   return clock_.remaining_us(radio);
 }

@@ -9,8 +9,9 @@
 namespace landloc::uwb {
 namespace {
 
-RadioStatus send_delayed(Radio& radio, const Frame& frame, uint64_t programmed, bool wait, const TwrConfig& config) {
-  return send_frame(radio, frame, tx_options(true, programmed, wait, config.rx_delay_uus, config.rx_timeout_uus));
+RadioStatus send_delayed(Radio& radio, const Frame& frame, uint64_t programmed, bool wait, const TwrConfig& config,
+                         FrameAuth* auth) {
+  return send_frame(radio, frame, tx_options(true, programmed, wait, config.rx_delay_uus, config.rx_timeout_uus), auth);
 }
 
 }  // namespace
@@ -57,7 +58,7 @@ TimeoutUs TwrResponder::on_poll(Radio& radio, const Frame& frame, const RadioEve
   out.dst = frame.src;
   encode_response(response, &out);
   const bool double_sided = poll.method != TwrMethod::SingleSided;
-  if (send_delayed(radio, out, programmed, double_sided, config_) != RadioStatus::Ok) {
+  if (send_delayed(radio, out, programmed, double_sided, config_, node_.auth()) != RadioStatus::Ok) {
     return finish(radio, RangeStatus::TxLate);
   }
   state_ = State::AwaitResponseTx;
@@ -100,7 +101,7 @@ TimeoutUs TwrResponder::on_final(Radio& radio, const Frame& frame, const RadioEv
   out.dst = result_.peer_id;
   encode_result(payload, &out);
   const uint64_t programmed = add40(final_rx, static_cast<int64_t>(uus_to_ticks(config_.reply_delay_uus)));
-  if (send_delayed(radio, out, programmed, false, config_) != RadioStatus::Ok) return finish(radio, RangeStatus::TxLate);
+  if (send_delayed(radio, out, programmed, false, config_, node_.auth()) != RadioStatus::Ok) return finish(radio, RangeStatus::TxLate);
   state_ = State::AwaitResultTx;
   return clock_.remaining_us(radio);
 }

@@ -10,6 +10,10 @@
 //   frame_decode     the same frame from an RX buffer (17 bytes + FCS): header, then payload
 //   ds_twr_tof       asymmetric DS-TWR ToF from four intervals (ds_twr_tof_ticks)
 //   ds_twr_ratio_tof MILUV's double-response form (ds_twr_ratio_tof_ticks)
+//   frame_mac_poll   seal a coordinate poll (8-byte payload: one AES-CMAC block) into a TX buffer
+//   frame_verify_poll open it again on the receiver: MAC check, replay state, payload copy
+//   frame_mac_asl_coordinates  seal the ASL coordinates of 4 ADs (26-byte payload, 3 blocks)
+// (core/uwb/frame_auth.hpp; the key schedule and subkeys are set once, outside the count.)
 // The EKF (predict, range/flow/ToF updates) and MDS (4, 8, 16 anchors) are added the same way:
 // a context, an operation and one measure() call each, under the keys of bench/results.json's
 // "mcu_instructions" (ekf_predict, ekf_update_range, …, mds_16).
@@ -23,6 +27,7 @@
 #include "core/estimation/ekf/mm_tof.hpp"
 #include "core/estimation/mds/classical_mds.hpp"
 #include "core/uwb/frame.hpp"
+#include "core/uwb/frame_auth.hpp"
 #include "core/uwb/ranging/ds_twr.hpp"
 #include "core/uwb/ranging/twr_payloads.hpp"
 #include "ports/cortex-m4/bench/bench_markers.hpp"
@@ -86,6 +91,14 @@ struct EkfBiasCase {
   int fused = 0;
 };
 
+struct AuthCase {
+  FrameAuth tx, rx;
+  Frame frame, opened;
+  uint8_t wire[kMaxFrameLength];
+  size_t wire_length = 0;
+  OpenResult verdict;
+};
+
 struct MdsCase {
   landloc::est::DistanceMatrix d;
   landloc::est::MdsResult result;
@@ -138,6 +151,40 @@ int landloc_run_checks(Report& r) {
   r.check(f.frame_status == DecodeStatus::Ok && f.payload_status == PayloadStatus::Ok &&
               f.decoded.final_tx == f.final_msg.final_tx,
           "frame_decode got the final back");
+
+  static AuthCase a;  // 2 × (replay table 1 kB + key state): static storage
+  const uint8_t key[16] = {0x2b, 0x7e, 0x15, 0x16, 0x28, 0xae, 0xd2, 0xa6, 0xab, 0xf7, 0x15, 0x88, 0x09, 0xcf, 0x4f, 0x3c};
+  a.tx.set_key(key, 1);
+  a.rx.set_key(key, 1);
+  a.frame.src = 1;
+  a.frame.dst = 12;
+  {
+    PollPayload poll;
+    poll.sequence = 7;
+    poll.has_position = true;
+    poll.position_mm[0] = 2000;
+    poll.position_mm[1] = -2000;
+    encode_poll(poll, &a.frame);
+  }
+  measure(r, "frame_mac_poll", [](void* c) {
+    AuthCase& x = as<AuthCase>(c);
+    x.wire_length = x.tx.seal(x.frame, x.wire, sizeof x.wire);
+  }, &a);
+  r.check(a.wire_length == kHeaderLength + a.frame.payload_length + kAuthTrailerLength, "frame_mac_poll sealed the poll");
+  a.wire_length += kFcsLength;
+  measure(r, "frame_verify_poll", [](void* c) {
+    AuthCase& x = as<AuthCase>(c);
+    x.verdict = x.rx.open(x.wire, x.wire_length, &x.opened);
+  }, &a);
+  r.check(a.verdict.status == OpenStatus::Ok && a.opened.payload_length == a.frame.payload_length, "frame_verify_poll accepted it");
+  a.frame.type = FrameType::UserMessage;
+  a.frame.dst = kBroadcastId;
+  a.frame.payload_length = 26;  // AslCoordinates of 4 ADs: kind, count, 4 × 6 bytes
+  measure(r, "frame_mac_asl_coordinates", [](void* c) {
+    AuthCase& x = as<AuthCase>(c);
+    x.wire_length = x.tx.seal(x.frame, x.wire, sizeof x.wire);
+  }, &a);
+  r.check(a.wire_length == kHeaderLength + 26 + kAuthTrailerLength, "frame_mac_asl_coordinates sealed 26 bytes");
 
   // A 5 m exchange with 850 uus replies and ±20 ppm crystals; ToF 700 ticks with a 312 µs reply
   // and a second response 1.5 ms later, +10/−7 ppm (the synthetic cases of ds_twr_check.cpp).

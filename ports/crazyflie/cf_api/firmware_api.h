@@ -212,11 +212,24 @@ struct param_s {
 };
 #define PARAM_UINT8 (0x00 | (0x00 << 2) | (0x01 << 3))
 #define PARAM_UINT16 (0x01 | (0x00 << 2) | (0x01 << 3))
+#define PARAM_UINT32 (0x02 | (0x00 << 2) | (0x01 << 3))
 #define PARAM_FLOAT (0x02 | (0x01 << 2) | (0x00 << 3))
 #define PARAM_GROUP_START(NAME) \
   static struct param_s landloc_ci_params_##NAME[] __attribute__((used)) = {{.type = 0x81, .name = #NAME},
 #define PARAM_ADD(TYPE, NAME, ADDRESS) {.type = (TYPE), .name = #NAME, .address = (void*)(ADDRESS)},
 #define PARAM_GROUP_STOP(NAME) {.type = 0x80, .name = "stop_" #NAME}};
+/* src/modules/interface/log.h: the log entry type and the type code the port uses (LOG_UINT32
+ * = 3); CI STAND-INS as the PARAM_* above (no .log.<group> section). */
+struct log_s {
+  uint8_t type;
+  char* name;
+  void* address;
+};
+#define LOG_UINT32 3
+#define LOG_GROUP_START(NAME) \
+  static struct log_s landloc_ci_logs_##NAME[] __attribute__((used)) = {{.type = 0x81, .name = #NAME},
+#define LOG_ADD(TYPE, NAME, ADDRESS) {.type = (TYPE), .name = #NAME, .address = (void*)(ADDRESS)},
+#define LOG_GROUP_STOP(NAME) {.type = 0x80, .name = "stop_" #NAME}};
 #endif /* LANDLOC_CF_API_PROTOTYPES_ONLY */
 
 /* ---- functions and variables ------------------------------------------------------------------

@@ -22,7 +22,26 @@ AppConfig app_config_from(const landloc_params_t& p) {
   c.range_std_dev_m = p.stdDev > 0.0f ? p.stdDev : 0.10f;
   c.radio.tx_antenna_delay_ticks = p.antDelay;
   c.radio.rx_antenna_delay_ticks = p.antDelay;
+  // A key of all zeros is no key: security stays off rather than authenticating with it.
+  const uint32_t words[4] = {p.secKey0, p.secKey1, p.secKey2, p.secKey3};
+  for (int w = 0; w < 4; ++w) {
+    for (int b = 0; b < 4; ++b) c.security_key[4 * w + b] = static_cast<uint8_t>(words[w] >> (24 - 8 * b));
+  }
+  c.security = p.secOn == 1 && (words[0] | words[1] | words[2] | words[3]) != 0;
+  c.security_epoch = p.secEpoch;
   return c;
+}
+
+void publish_security_log(const LocoAlgorithm& algo, landloc_sec_log_t* log) {
+  const uwb::AuthCounters& a = algo.auth_counters();
+  log->sealed = a.sealed;
+  log->accepted = a.accepted;
+  log->badMac = a.rejected[static_cast<int>(uwb::AuthReject::BadMac)];
+  log->replay = a.rejected[static_cast<int>(uwb::AuthReject::Replay)];
+  log->staleEpoch = a.rejected[static_cast<int>(uwb::AuthReject::StaleEpoch)];
+  log->missingTag = a.rejected[static_cast<int>(uwb::AuthReject::MissingTag)];
+  log->truncated = a.rejected[static_cast<int>(uwb::AuthReject::Truncated)];
+  log->unknownSender = a.rejected[static_cast<int>(uwb::AuthReject::UnknownSender)];
 }
 
 FlightPlan flight_plan_from(const landloc_params_t& p) {

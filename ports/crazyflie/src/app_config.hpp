@@ -13,6 +13,9 @@ inline constexpr uint32_t kMinSlotUs = 2500;  // one DS-TWR 3-way exchange lasts
 
 AppConfig app_config_from(const landloc_params_t& p);
 FlightPlan flight_plan_from(const landloc_params_t& p);
+// The deck's task, after every event: the authentication counters into the "landsec" log
+// variables (each a 4-byte counter written whole; the log task reads them one by one).
+void publish_security_log(const LocoAlgorithm& algo, landloc_sec_log_t* log);
 
 // The app task's 20 ms step (app_main.cpp), for the host tests: the role supervisor's inputs
 // from the parameters, the algorithm and the estimator's position; its commands executed

@@ -128,7 +128,9 @@ static uint32_t landloc_on_event(dwDevice_t*, uwbEvent_t event) {
     return MAX_TIMEOUT;
   }
   g_algorithm.update_config(landloc::cf::app_config_from(landlocParams));
-  return g_algorithm.on_event(static_cast<landloc::cf::LocoEvent>(event));
+  const uint32_t wait_ms = g_algorithm.on_event(static_cast<landloc::cf::LocoEvent>(event));
+  landloc::cf::publish_security_log(g_algorithm, &landlocSecLog);
+  return wait_ms;
 }
 
 static bool landloc_is_ranging_ok() { return g_algorithm.initialized(); }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "loco_algorithm.hpp"
 
+#include <cstring>
+
 #include <new>
 
 namespace landloc::cf {
@@ -13,7 +15,8 @@ bool same_stack(const AppConfig& a, const AppConfig& b) {
          a.radio.min_delay_lead_ticks == b.radio.min_delay_lead_ticks &&
          a.twr.reply_delay_uus == b.twr.reply_delay_uus && a.twr.rx_delay_uus == b.twr.rx_delay_uus &&
          a.twr.rx_timeout_uus == b.twr.rx_timeout_uus && a.twr.ss_clock_correction == b.twr.ss_clock_correction &&
-         a.twr.watchdog_us == b.twr.watchdog_us;
+         a.twr.watchdog_us == b.twr.watchdog_us && a.security == b.security && a.security_epoch == b.security_epoch &&
+         std::memcmp(a.security_key, b.security_key, sizeof a.security_key) == 0;
 }
 
 void LocoAlgorithm::init(dwDevice_s* dev, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock) {
@@ -29,6 +32,17 @@ void LocoAlgorithm::build() {
   // rebuild leaves an AD not serving: the app task asks again (it re-requests while on the
   // ground with serving wanted).
   node_ = new (node_storage_) uwb::Node(config_.id);
+  if (config_.security) {
+    const bool same_key = auth_keyed_ && auth_epoch_ == config_.security_epoch &&
+                          std::memcmp(auth_key_, config_.security_key, sizeof auth_key_) == 0;
+    if (!same_key) {
+      auth_.set_key(config_.security_key, config_.security_epoch);
+      std::memcpy(auth_key_, config_.security_key, sizeof auth_key_);
+      auth_epoch_ = config_.security_epoch;
+      auth_keyed_ = true;
+    }
+    node_->set_auth(&auth_);
+  }
   messenger_ = new (messenger_storage_) uwb::Messenger(*node_, nullptr);
   initiator_ = new (initiator_storage_) uwb::TwrInitiator(*node_, config_.twr, this);
   ad_ = nullptr;

@@ -21,6 +21,7 @@
 #include "core/swarm/anchor_drone.hpp"
 #include "core/swarm/mission_drone.hpp"
 #include "core/uwb/messaging.hpp"
+#include "core/uwb/frame_auth.hpp"
 #include "core/uwb/node.hpp"
 #include "core/uwb/ranging/twr_initiator.hpp"
 #include "core/uwb/ranging/twr_responder.hpp"
@@ -57,6 +58,10 @@ struct AppConfig {
   uint32_t converged_ranges = 20;
   Dw1000RadioConfig radio{};
   uwb::TwrConfig twr{};
+  // Frame authentication (core/uwb/frame_auth.hpp): the swarm key and this boot's epoch.
+  bool security = false;
+  uint8_t security_epoch = 0;
+  uint8_t security_key[16] = {};
   // The AD's index i (id − first_ad_id); valid() requires 0 ≤ i < anchors for an AD.
   uint8_t ad_index() const { return static_cast<uint8_t>(id - first_ad_id); }
 };
@@ -101,6 +106,8 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   const AppConfig& config() const { return config_; }
   const AlgorithmCounters& counters() const { return counters_; }
   const uwb::Node* node() const { return node_; }
+  // The deck's task only (after on_event): authentication counters, all zero while security is off.
+  const uwb::AuthCounters& auth_counters() const { return auth_.counters(); }
   const swarm::AnchorDroneRole* anchor_role() const { return ad_; }
   const swarm::MissionDroneRole* mission_role() const { return md_; }
   Dw1000Radio& radio() { return radio_; }
@@ -137,6 +144,12 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   alignas(uwb::Messenger) unsigned char messenger_storage_[sizeof(uwb::Messenger)] = {};
   alignas(swarm::AnchorDroneRole) unsigned char ad_storage_[sizeof(swarm::AnchorDroneRole)] = {};
   alignas(swarm::MissionDroneRole) unsigned char md_storage_[sizeof(swarm::MissionDroneRole)] = {};
+  // Kept across rebuilds: a rebuild with the same key and epoch continues the counter, so the
+  // receivers never see it go back (a counter reset in one epoch would read as a replay).
+  uwb::FrameAuth auth_{};
+  bool auth_keyed_ = false;
+  uint8_t auth_key_[16] = {};
+  uint8_t auth_epoch_ = 0;
   uwb::Node* node_ = nullptr;
   uwb::TwrInitiator* initiator_ = nullptr;
   uwb::TwrResponder* responder_ = nullptr;

@@ -6,6 +6,7 @@
 #if defined(LANDLOC_CF_API_ONLY)
 #include "cf_api/firmware_api.h"
 #else
+#include "log.h"
 #include "param.h"
 #endif
 
@@ -31,7 +32,17 @@ landloc_params_t landlocParams = {
     .startX = 0.0f,
     .startY = 0.0f,
     .startStd = 2.0f,
+    /* No key in the source: secOn stays 0 until a key is provisioned (README "Security"). */
+    .secKey0 = 0,
+    .secKey1 = 0,
+    .secKey2 = 0,
+    .secKey3 = 0,
+    .secOn = 0,
+    .secEpoch = 0,
+    .reserved2 = 0,
 };
+
+landloc_sec_log_t landlocSecLog = {0};
 
 PARAM_GROUP_START(landloc)
 PARAM_ADD(PARAM_UINT8, role, &landlocParams.role)
@@ -54,4 +65,21 @@ PARAM_ADD(PARAM_FLOAT, flyTime, &landlocParams.flyTime)
 PARAM_ADD(PARAM_FLOAT, startX, &landlocParams.startX)
 PARAM_ADD(PARAM_FLOAT, startY, &landlocParams.startY)
 PARAM_ADD(PARAM_FLOAT, startStd, &landlocParams.startStd)
+PARAM_ADD(PARAM_UINT32, secKey0, &landlocParams.secKey0)
+PARAM_ADD(PARAM_UINT32, secKey1, &landlocParams.secKey1)
+PARAM_ADD(PARAM_UINT32, secKey2, &landlocParams.secKey2)
+PARAM_ADD(PARAM_UINT32, secKey3, &landlocParams.secKey3)
+PARAM_ADD(PARAM_UINT8, secOn, &landlocParams.secOn)
+PARAM_ADD(PARAM_UINT8, secEpoch, &landlocParams.secEpoch)
 PARAM_GROUP_STOP(landloc)
+
+LOG_GROUP_START(landsec)
+LOG_ADD(LOG_UINT32, sealed, &landlocSecLog.sealed)
+LOG_ADD(LOG_UINT32, accepted, &landlocSecLog.accepted)
+LOG_ADD(LOG_UINT32, badMac, &landlocSecLog.badMac)
+LOG_ADD(LOG_UINT32, replay, &landlocSecLog.replay)
+LOG_ADD(LOG_UINT32, staleEpoch, &landlocSecLog.staleEpoch)
+LOG_ADD(LOG_UINT32, missingTag, &landlocSecLog.missingTag)
+LOG_ADD(LOG_UINT32, truncated, &landlocSecLog.truncated)
+LOG_ADD(LOG_UINT32, unknownSender, &landlocSecLog.unknownSender)
+LOG_GROUP_STOP(landsec)

@@ -34,9 +34,34 @@ typedef struct {
   float startX;      /* OOT estimator: start position guess, */
   float startY;
   float startStd;    /* with this horizontal sigma (m; a few m = unknown) */
+  /* Frame authentication (core/uwb/frame_auth.hpp, README "Security"): the swarm's 128-bit key,
+   * written over the radio link at provisioning, never built in. secKey0 holds key bytes 0..3
+   * with byte 0 in its most significant byte (the key's first 8 hex digits), and so on. */
+  uint32_t secKey0;
+  uint32_t secKey1;
+  uint32_t secKey2;
+  uint32_t secKey3;
+  uint8_t secOn;     /* 1: authenticate (applied at the next stack rebuild, when no exchange runs) */
+  uint8_t secEpoch;  /* this boot's number: must rise on every power-up (the provisioning tool keeps it) */
+  uint16_t reserved2;
 } landloc_params_t;
 
 extern landloc_params_t landlocParams;
+
+/* Log group "landsec": what frame authentication did (copied by the Loco deck task after every
+ * event; each field 4 bytes, aligned: read atomically by the log task). */
+typedef struct {
+  uint32_t sealed;        /* authenticated frames sent */
+  uint32_t accepted;      /* authenticated frames accepted */
+  uint32_t badMac;        /* rejected: tag mismatch (wrong key, altered frame) */
+  uint32_t replay;        /* rejected: counter not newer than the sender's last */
+  uint32_t staleEpoch;    /* rejected: an older epoch of the sender (replay across its reboot) */
+  uint32_t missingTag;    /* rejected: a trusted frame type without authentication */
+  uint32_t truncated;     /* rejected: too short for the trailer */
+  uint32_t unknownSender; /* rejected: source id not admitted */
+} landloc_sec_log_t;
+
+extern landloc_sec_log_t landlocSecLog;
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: MIT
+#include "core/uwb/frame_auth.hpp"
+
+namespace landloc::uwb {
+namespace {
+
+bool bit(const uint8_t* set, uint8_t id) { return (set[id >> 3] >> (id & 7)) & 1; }
+void set_bit(uint8_t* set, uint8_t id, bool on) {
+  const uint8_t mask = static_cast<uint8_t>(1u << (id & 7));
+  set[id >> 3] = static_cast<uint8_t>(on ? (set[id >> 3] | mask) : (set[id >> 3] & ~mask));
+}
+
+}  // namespace
+
+const char* to_string(AuthReject reason) {
+  switch (reason) {
+    case AuthReject::Truncated: return "authenticated frame too short for its trailer";
+    case AuthReject::MissingTag: return "trusted frame type without authentication";
+    case AuthReject::BadMac: return "authentication tag does not match";
+    case AuthReject::Replay: return "counter not newer than the last accepted (replay)";
+    case AuthReject::StaleEpoch: return "epoch older than the sender's last (replay across a reboot)";
+    case AuthReject::UnknownSender: return "sender id not admitted";
+  }
+  return "invalid reason";
+}
+
+const char* key_name(AuthReject reason) {
+  switch (reason) {
+    case AuthReject::Truncated: return "truncated";
+    case AuthReject::MissingTag: return "missing_tag";
+    case AuthReject::BadMac: return "bad_mac";
+    case AuthReject::Replay: return "replay";
+    case AuthReject::StaleEpoch: return "stale_epoch";
+    case AuthReject::UnknownSender: return "unknown_sender";
+  }
+  return "invalid";
+}
+
+void FrameAuth::set_key(const uint8_t key[security::kAes128KeyLength], uint8_t epoch) {
+  cmac_.set_key(key);
+  epoch_ = epoch;
+  counter_ = 0;
+  admit_all_senders();
+  forget_senders();  // counters under another key say nothing about this one
+}
+
+void FrameAuth::admit_all_senders() {
+  for (uint8_t& b : admitted_) b = 0xFF;
+  set_bit(admitted_, kBroadcastId, false);
+}
+
+void FrameAuth::admit_sender(uint8_t id, bool admitted) { set_bit(admitted_, id, admitted); }
+
+void FrameAuth::forget_senders() {
+  for (uint8_t& b : known_) b = 0;
+}
+
+size_t FrameAuth::seal(const Frame& frame, uint8_t* out, size_t capacity) {
+  if (!is_trusted_frame_type(frame.type)) return encode_frame(frame, out, capacity);
+  if (!has_key() || frame.payload_length > kMaxAuthPayloadLength) return 0;
+  const size_t n = encode_frame(frame, out, capacity);
+  if (n == 0 || capacity < n + kAuthTrailerLength) return 0;
+  out[3] = static_cast<uint8_t>(out[3] | kAuthFlag);
+  out[n] = epoch_;
+  out[n + 1] = static_cast<uint8_t>(counter_);
+  out[n + 2] = static_cast<uint8_t>(counter_ >> 8);
+  out[n + 3] = static_cast<uint8_t>(counter_ >> 16);
+  uint8_t tag[security::kCmacLength];
+  cmac_.compute(out, n + kFreshnessLength, tag);
+  for (size_t i = 0; i < kTagLength; ++i) out[n + kFreshnessLength + i] = tag[i];
+  // The counter runs out after 2^24 frames (≈ 56 h at 83 polls/s): start a new epoch.
+  if (counter_ == kMaxCounter) {
+    counter_ = 0;
+    epoch_ = static_cast<uint8_t>(epoch_ + 1);
+  } else {
+    ++counter_;
+  }
+  ++counters_.sealed;
+  return n + kAuthTrailerLength;
+}
+
+OpenResult FrameAuth::reject(AuthReject reason) {
+  ++counters_.rejected[static_cast<uint8_t>(reason)];
+  OpenResult r;
+  r.status = OpenStatus::Rejected;
+  r.reject = reason;
+  return r;
+}
+
+OpenResult FrameAuth::open(const uint8_t* data, size_t frame_length, Frame* out) {
+  OpenResult result;
+  const bool flagged = data != nullptr && frame_length >= kMinFrameLength && (data[3] & kAuthFlag) != 0;
+  if (!flagged) {
+    result.decode = decode_frame(data, frame_length, out);
+    if (result.decode != DecodeStatus::Ok) {
+      result.status = OpenStatus::DecodeError;
+      return result;
+    }
+    if (is_trusted_frame_type(out->type)) return reject(AuthReject::MissingTag);
+    return result;
+  }
+  // Check what decode_frame checks, on the header with the flag removed.
+  if (frame_length > kMaxFrameLength || data[0] != kControlByte) {
+    result.status = OpenStatus::DecodeError;
+    result.decode = frame_length > kMaxFrameLength ? DecodeStatus::TooLong : DecodeStatus::BadControlByte;
+    return result;
+  }
+  const uint8_t type = static_cast<uint8_t>(data[3] & ~kAuthFlag);
+  if (!is_known_frame_type(type)) {
+    result.status = OpenStatus::DecodeError;
+    result.decode = DecodeStatus::UnknownType;
+    return result;
+  }
+  // A flagged frame of an untrusted type is not ours to accept either: nobody sends one.
+  if (!is_trusted_frame_type(static_cast<FrameType>(type))) return reject(AuthReject::BadMac);
+  const size_t body = frame_length - kFcsLength;  // header + payload + trailer
+  if (body < kHeaderLength + kAuthTrailerLength) return reject(AuthReject::Truncated);
+  if (!has_key()) return reject(AuthReject::BadMac);
+  const uint8_t src = data[1];
+  if (!bit(admitted_, src)) return reject(AuthReject::UnknownSender);
+  const size_t signed_length = body - kTagLength;
+  if (!cmac_.verify(data, signed_length, data + signed_length, kTagLength)) return reject(AuthReject::BadMac);
+  const size_t f = signed_length - kFreshnessLength;
+  const uint8_t epoch = data[f];
+  const uint32_t counter = static_cast<uint32_t>(data[f + 1]) | (static_cast<uint32_t>(data[f + 2]) << 8) |
+                           (static_cast<uint32_t>(data[f + 3]) << 16);
+  if (bit(known_, src)) {
+    const uint8_t last_epoch = static_cast<uint8_t>(last_[src] >> 24);
+    const uint32_t last_counter = last_[src] & kMaxCounter;
+    // Epochs compare as serial numbers (RFC 1982): up to 127 reboots ahead is newer.
+    const uint8_t ahead = static_cast<uint8_t>(epoch - last_epoch);
+    if (ahead == 0 && counter <= last_counter) return reject(AuthReject::Replay);
+    if (ahead >= 128) return reject(AuthReject::StaleEpoch);
+  }
+  set_bit(known_, src, true);
+  last_[src] = (static_cast<uint32_t>(epoch) << 24) | counter;
+  out->src = src;
+  out->dst = data[2];
+  out->type = static_cast<FrameType>(type);
+  const size_t n = f - kHeaderLength;
+  out->payload_length = static_cast<uint8_t>(n);
+  for (size_t i = 0; i < n; ++i) out->payload[i] = data[kHeaderLength + i];
+  ++counters_.accepted;
+  return result;
+}
+
+}  // namespace landloc::uwb

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+// Authenticated USL frames. A frame whose content the swarm trusts (is_trusted_frame_type) is sent
+// with the high bit of its type byte set and a trailer after the payload:
+//
+//   0xDE | src | dst | type|0x80 | payload | epoch | counter (24 bit LE) | tag (8 B)  [+ FCS]
+//
+// tag = the first kTagLength bytes of AES-CMAC(swarm key, every byte before the tag): header,
+// payload, epoch and counter. The counter rises by one per authenticated frame of a sender; the
+// epoch is the sender's boot number (it rises on every reboot and when the counter runs out), so
+// (epoch, counter) never repeats under one key. A receiver keeps, per sender id (< 256), the last
+// accepted (epoch, counter) and accepts a frame only with a valid tag and a newer pair: a replay,
+// an older counter or an older epoch is rejected. The medium does not reorder one sender's frames,
+// so no reordering window is kept.
+//
+// Tag length (README "Security"): 8 bytes. At 6.8 Mb/s a byte costs ≈ 1.2 µs of airtime
+// (REFERENCE.md §3), so the trailer (12 B) adds ≈ 14 µs to a ≈ 180 µs frame; a forger's chance is
+// 2^-64 per try, and the air carries at most ≈ 5 000 frames/s, so a forgery needs ≈ 10^8 years of
+// continuous transmission (4 bytes: P ≈ 10^-3 within a 10-minute mission at that rate).
+//
+// What a MAC cannot stop: the ranging timestamps are physical. A relay or delay attack (receive,
+// re-send later) only lengthens a range, with every tag intact; the Response/Final timestamps are
+// not authenticated; and a jammer denies service. The DW3000's scrambled timestamp sequence (STS)
+// is the hardware answer to the first.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/security/cmac.hpp"
+#include "core/uwb/frame.hpp"
+
+namespace landloc::uwb {
+
+inline constexpr uint8_t kAuthFlag = 0x80;      // type byte high bit: an authenticated trailer follows
+inline constexpr size_t kFreshnessLength = 4;  // epoch (1) + counter (3)
+inline constexpr size_t kTagLength = 8;
+inline constexpr size_t kAuthTrailerLength = kFreshnessLength + kTagLength;
+inline constexpr size_t kMaxAuthPayloadLength = kMaxPayloadLength - kAuthTrailerLength;  // 109
+inline constexpr uint32_t kMaxCounter = 0xFFFFFFu;
+
+// The frames whose content is trusted, and so must be authenticated when security is on: polls
+// carrying the anchor's coordinates, and every UserMessage (the swarm's MD-count broadcast, ASL
+// start / reports / coordinates, schedule messages: core/swarm/swarm_messages.hpp). A new trusted
+// frame type is one more case here. Ranging frames without content (RangeInit, Response, Final,
+// Result) stay plain: their timestamps are physical (see above).
+constexpr bool is_trusted_frame_type(FrameType type) {
+  switch (type) {
+    case FrameType::RangeInitCoords:
+    case FrameType::UserMessage: return true;
+    default: return false;
+  }
+}
+
+enum class AuthReject : uint8_t {
+  Truncated = 0,   // flagged, but too short for the trailer
+  MissingTag,      // a trusted type sent without a trailer
+  BadMac,          // the tag does not match (wrong key, altered bytes)
+  Replay,          // counter not above the last accepted one of this sender and epoch
+  StaleEpoch,      // an epoch older than the last accepted one of this sender
+  UnknownSender,   // source id not admitted (see admit_sender)
+};
+inline constexpr size_t kAuthRejectCount = 6;
+const char* to_string(AuthReject reason);
+// Short snake-case name for summaries and logs ("bad_mac", …).
+const char* key_name(AuthReject reason);
+
+struct AuthCounters {
+  uint32_t sealed = 0;    // authenticated frames sent
+  uint32_t accepted = 0;  // authenticated frames accepted
+  uint32_t rejected[kAuthRejectCount] = {};
+  uint32_t total_rejected() const {
+    uint32_t n = 0;
+    for (uint32_t r : rejected) n += r;
+    return n;
+  }
+};
+
+enum class OpenStatus : uint8_t { Ok, DecodeError, Rejected };
+struct OpenResult {
+  OpenStatus status = OpenStatus::Ok;
+  DecodeStatus decode = DecodeStatus::Ok;    // when DecodeError
+  AuthReject reject = AuthReject::BadMac;    // when Rejected
+};
+
+class FrameAuth {
+ public:
+  // `key`: the swarm's 128-bit key; `epoch`: this node's boot number (must rise across reboots).
+  // Starts the counter at 0, admits every sender and forgets what was heard under any key.
+  void set_key(const uint8_t key[security::kAes128KeyLength], uint8_t epoch);
+  bool has_key() const { return cmac_.has_key(); }
+  uint8_t epoch() const { return epoch_; }
+  uint32_t counter() const { return counter_; }
+  // Continue from a stored (epoch, next counter), e.g. one a node keeps across a warm restart.
+  void set_freshness(uint8_t epoch, uint32_t counter) {
+    epoch_ = epoch;
+    counter_ = counter & kMaxCounter;
+  }
+
+  // Sender ids that may send authenticated frames (default: every id but the broadcast id).
+  void admit_all_senders();
+  void admit_sender(uint8_t id, bool admitted);
+
+  // Encode `frame` into `out`: authenticated when its type is trusted, plain otherwise. Returns
+  // the bytes written (no FCS), 0 when it does not fit (a trusted payload holds at most 109
+  // bytes) or no key is set for a trusted frame.
+  size_t seal(const Frame& frame, uint8_t* out, size_t capacity);
+
+  // Decode a received frame (`frame_length` with FCS). Plain frames of untrusted types decode as
+  // decode_frame() does; a trusted type is accepted only authenticated, fresh, from an admitted
+  // sender. Each rejection is counted.
+  OpenResult open(const uint8_t* data, size_t frame_length, Frame* out);
+
+  // Forget every sender's last counter (e.g. after this node rebooted: it takes the next frame
+  // of each sender as its start).
+  void forget_senders();
+
+  const AuthCounters& counters() const { return counters_; }
+
+ private:
+  OpenResult reject(AuthReject reason);
+
+  security::Cmac cmac_;
+  uint8_t epoch_ = 0;
+  uint32_t counter_ = 0;  // next counter to send
+  // Per sender: last accepted (epoch << 24 | counter), and whether one was accepted.
+  uint32_t last_[256] = {};
+  uint8_t known_[32] = {};
+  uint8_t admitted_[32] = {};
+  AuthCounters counters_{};
+};
+
+}  // namespace landloc::uwb

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// libFuzzer target: the authenticated frame decoder (core/uwb/frame_auth.hpp). Input: a mode
+// byte, a flip position and a flip mask, then a frame as the radio delivers it (header + payload
+// + trailer + 2 FCS bytes), opened by a receiver that holds the fuzz key (the seeds,
+// fuzz/corpus/frame_auth, are sealed with it).
+//   mode bit 0: open the frame twice (a replay);  bit 1: then open a copy with the byte at the
+//   flip position (within the signed bytes) XORed with the mask.
+// Properties checked besides "no crash, no UB" (each traps on violation):
+// - An accepted frame is either a plain frame of an untrusted type, decoded as decode_frame
+//   decodes it, or a flagged frame of a trusted type whose tag an independent AES-CMAC confirms,
+//   whose payload is the bytes before the 12-byte trailer, from an admitted sender.
+// - Nothing is accepted twice: a second open of an accepted authenticated frame is a Replay.
+// - A copy with any flipped bit of the signed bytes is never accepted as authenticated (it may
+//   pass only as a plain frame of an untrusted type, as anyone may send).
+// - Every rejection is counted under exactly one reason.
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "core/security/cmac.hpp"
+#include "core/uwb/frame_auth.hpp"
+
+namespace {
+
+using namespace landloc;
+
+// The fuzz key (also in make_seed_corpus.cpp): a test constant, never a drone's key.
+const uint8_t kFuzzKey[16] = {0x66, 0x75, 0x7a, 0x7a, 0x2d, 0x6b, 0x65, 0x79, 0x2d, 0x6e, 0x6f, 0x74, 0x2d, 0x61, 0x2d, 0x6b};
+
+void check(bool ok) {
+  if (!ok) __builtin_trap();
+}
+
+void check_accepted(const uint8_t* data, size_t size, const uwb::Frame& f) {
+  const bool flagged = (data[3] & uwb::kAuthFlag) != 0;
+  if (!flagged) {
+    uwb::Frame plain;
+    check(uwb::decode_frame(data, size, &plain) == uwb::DecodeStatus::Ok);
+    check(!uwb::is_trusted_frame_type(plain.type));
+    check(plain.type == f.type && plain.payload_length == f.payload_length &&
+          std::memcmp(plain.payload, f.payload, f.payload_length) == 0);
+    return;
+  }
+  check(uwb::is_trusted_frame_type(f.type));
+  check(size == uwb::kHeaderLength + f.payload_length + uwb::kAuthTrailerLength + uwb::kFcsLength);
+  check(std::memcmp(f.payload, data + uwb::kHeaderLength, f.payload_length) == 0);
+  check(f.src == data[1] && f.dst == data[2] && f.src != uwb::kBroadcastId);
+  security::Cmac cmac;
+  cmac.set_key(kFuzzKey);
+  const size_t signed_length = size - uwb::kFcsLength - uwb::kTagLength;
+  check(cmac.verify(data, signed_length, data + signed_length, uwb::kTagLength));
+}
+
+uwb::OpenResult open_checked(uwb::FrameAuth& rx, const uint8_t* data, size_t size, uwb::Frame* f) {
+  const uint32_t before = rx.counters().total_rejected();
+  const uwb::OpenResult r = rx.open(data, size, f);
+  const uint32_t after = rx.counters().total_rejected();
+  check(after == before + (r.status == uwb::OpenStatus::Rejected ? 1u : 0u));
+  if (r.status == uwb::OpenStatus::Ok) check_accepted(data, size, *f);
+  return r;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* input, size_t size) {
+  if (size < 3) return 0;
+  const uint8_t mode = input[0];
+  const uint8_t flip_at = input[1], flip_mask = input[2];
+  // A private copy: ASan then catches any read past the frame.
+  std::vector<uint8_t> frame(input + 3, input + size);
+  uwb::FrameAuth rx;
+  rx.set_key(kFuzzKey, 0);
+  uwb::Frame f;
+  const uwb::OpenResult first = open_checked(rx, frame.data(), frame.size(), &f);
+  const bool authenticated_ok = first.status == uwb::OpenStatus::Ok && (frame[3] & uwb::kAuthFlag) != 0;
+  if (mode & 1) {
+    const uwb::OpenResult again = open_checked(rx, frame.data(), frame.size(), &f);
+    if (authenticated_ok) check(again.status == uwb::OpenStatus::Rejected && again.reject == uwb::AuthReject::Replay);
+  }
+  if ((mode & 2) && frame.size() > uwb::kFcsLength && flip_mask != 0) {
+    std::vector<uint8_t> altered = frame;
+    const size_t at = flip_at % (altered.size() - uwb::kFcsLength);  // a signed byte, never the FCS
+    altered[at] = static_cast<uint8_t>(altered[at] ^ flip_mask);
+    const uwb::OpenResult r = open_checked(rx, altered.data(), altered.size(), &f);
+    if (authenticated_ok && r.status == uwb::OpenStatus::Ok) check((altered[3] & uwb::kAuthFlag) == 0);
+  }
+  return 0;
+}

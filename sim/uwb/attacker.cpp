@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: MIT
+#include "sim/uwb/attacker.hpp"
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "core/swarm/swarm_messages.hpp"
+#include "core/uwb/ranging/twr_payloads.hpp"
+
+namespace landloc::sim {
+
+const char* to_string(AttackKind kind) {
+  switch (kind) {
+    case AttackKind::Replay: return "replay";
+    case AttackKind::ForgeCoordinates: return "forge-coordinates";
+    case AttackKind::InjectMdCount: return "md-count";
+    case AttackKind::InjectAsl: return "asl";
+  }
+  return "?";
+}
+
+bool parse_attack_kind(const std::string& name, AttackKind* out) {
+  for (int k = 0; k < kAttackKindCount; ++k) {
+    if (name == to_string(static_cast<AttackKind>(k))) {
+      *out = static_cast<AttackKind>(k);
+      return true;
+    }
+  }
+  return false;
+}
+
+Attacker::Attacker(EventQueue& queue, Medium& medium, const AttackerConfig& config, uint64_t run_seed)
+    : queue_(queue), medium_(medium), config_(config), rng_(Rng::stream(run_seed, {0xA77AC, 1})) {
+  // A key of its own, drawn from its stream: the swarm's key is what it does not have.
+  uint8_t key[16];
+  for (uint8_t& b : key) b = static_cast<uint8_t>(rng_.next_u64());
+  wrong_key_.set_key(key, static_cast<uint8_t>(rng_.next_u64()));
+  recorded_.resize(kRecordings);
+  recorded_length_.assign(kRecordings, 0);
+}
+
+Attacker::~Attacker() { stop(); }
+
+void Attacker::start() {
+  if (next_ != kNoEvent || config_.rate_hz <= 0.0 || (config_.kinds & 0x0F) == 0) return;
+  medium_.attach(this);
+  attached_ = true;
+  next_ = queue_.schedule_in(from_seconds(rng_.exponential(1.0 / config_.rate_hz)), [this] { emit(); });
+}
+
+void Attacker::stop() {
+  queue_.cancel(next_);
+  next_ = kNoEvent;
+  if (attached_) medium_.detach(this);
+  attached_ = false;
+}
+
+void Attacker::on_arrival_end(const std::shared_ptr<const Arrival>& arrival) {
+  const Transmission& t = *arrival->tx;
+  if (t.aborted || is_attacker_air_key(t.sender_key) || t.frame_length < uwb::kMinFrameLength ||
+      t.bytes[0] != uwb::kControlByte) {
+    return;  // its own forgeries are no replay material
+  }
+  if (poll_pending_ && t.bytes[3] == static_cast<uint8_t>(uwb::FrameType::Response) && t.bytes[1] == poll_dst_ &&
+      t.bytes[2] == poll_src_) {
+    complete_exchange(*arrival);
+    return;
+  }
+  const uint8_t type = static_cast<uint8_t>(t.bytes[3] & ~uwb::kAuthFlag);
+  if (!uwb::is_known_frame_type(type) || !uwb::is_trusted_frame_type(static_cast<uwb::FrameType>(type))) return;
+  recorded_[record_next_] = t.bytes;
+  recorded_length_[record_next_] = t.frame_length;
+  record_next_ = (record_next_ + 1) % kRecordings;
+  ++counters_.recorded;
+}
+
+size_t Attacker::finish_forgery(const uwb::Frame& frame, uint8_t* out) {
+  return config_.authenticated ? wrong_key_.seal(frame, out, uwb::kMaxFrameLength)
+                               : uwb::encode_frame(frame, out, uwb::kMaxFrameLength);
+}
+
+size_t Attacker::forge(AttackKind kind, uint8_t* out) {
+  uwb::Frame f;
+  const uint8_t anchors = config_.anchors == 0 ? 1 : config_.anchors;
+  switch (kind) {
+    case AttackKind::Replay: {
+      const uint64_t have = counters_.recorded < kRecordings ? counters_.recorded : kRecordings;
+      if (have == 0) {
+        ++counters_.nothing_to_replay;
+        return 0;
+      }
+      const size_t k = static_cast<size_t>(rng_.next_u64() % have);
+      const uint16_t n = static_cast<uint16_t>(recorded_length_[k] - uwb::kFcsLength);
+      for (uint16_t i = 0; i < n; ++i) out[i] = recorded_[k][i];
+      return n;
+    }
+    case AttackKind::ForgeCoordinates: {
+      f.src = static_cast<uint8_t>(rng_.next_u64() % anchors);
+      const uint8_t mds = config_.mission_drones == 0 ? 1 : config_.mission_drones;
+      f.dst = static_cast<uint8_t>(config_.first_md_id + rng_.next_u64() % mds);
+      uwb::PollPayload poll;
+      poll.sequence = static_cast<uint8_t>(rng_.next_u64());
+      poll.method = uwb::TwrMethod::DoubleSided3;
+      poll.has_position = true;
+      poll.position_mm[0] = static_cast<int16_t>(3000 + rng_.next_u64() % 1000);  // 3–4 m off the arena
+      poll.position_mm[1] = static_cast<int16_t>(-3000);
+      poll.position_mm[2] = 0;
+      encode_poll(poll, &f);
+      poll_pending_ = true;
+      poll_src_ = f.src;
+      poll_dst_ = f.dst;
+      poll_sequence_ = poll.sequence;
+      return finish_forgery(f, out);
+    }
+    case AttackKind::InjectMdCount: {
+      f.src = 0;
+      f.dst = uwb::kBroadcastId;
+      f.type = uwb::FrameType::UserMessage;
+      f.payload_length = swarm::encode_md_count(1, f.payload);
+      return finish_forgery(f, out);
+    }
+    case AttackKind::InjectAsl: {
+      f.src = 0;
+      f.dst = uwb::kBroadcastId;
+      f.type = uwb::FrameType::UserMessage;
+      if (rng_.next_u64() % 2 == 0) {
+        f.payload_length = swarm::encode_asl_start(0, f.payload);
+      } else {
+        float xyz[4][3] = {{0, 0, 0}, {5, 0, 0}, {0, 5, 0}, {5, 5, 0}};
+        f.payload_length = swarm::encode_asl_coordinates(xyz, anchors < 4 ? anchors : 4, f.payload);
+      }
+      return finish_forgery(f, out);
+    }
+  }
+  return 0;
+}
+
+namespace {
+// The attacker's own ideal clock, in DW1000 ticks (REFERENCE.md §3: 128 · 499.2 MHz).
+uint32_t ticks32(SimTime t) { return static_cast<uint32_t>(static_cast<uint64_t>(std::llround(to_seconds(t) * 63.8976e9))); }
+}  // namespace
+
+void Attacker::send(const uint8_t* bytes, size_t n, uint32_t air_key, SimTime start) {
+  auto t = std::make_shared<Transmission>();
+  t->sender_key = air_key;
+  for (size_t i = 0; i < n; ++i) t->bytes[i] = bytes[i];
+  t->frame_length = static_cast<uint16_t>(n + uwb::kFcsLength);
+  const FrameTiming timing = frame_timing(config_.phy, t->frame_length);
+  t->start = start;
+  t->rmarker = t->start + timing.preamble_and_sfd;
+  t->end = t->rmarker + timing.phr_and_data;
+  medium_.transmit(t, config_.position);
+}
+
+void Attacker::complete_exchange(const Arrival& response) {
+  uwb::Frame rf;
+  uwb::ResponsePayload rp;
+  if (uwb::decode_frame(response.tx->bytes.data(), response.tx->frame_length, &rf) != uwb::DecodeStatus::Ok ||
+      uwb::decode_response(rf, &rp) != uwb::PayloadStatus::Ok || rp.sequence != poll_sequence_) {
+    return;
+  }
+  poll_pending_ = false;
+  // The final's RMARKER one USL reply delay (850 uus, REFERENCE.md §2) after the response's.
+  const SimTime final_rmarker = response.rmarker + from_seconds(850 * 65536 / 63.8976e9);
+  uwb::FinalPayload fp;
+  fp.sequence = poll_sequence_;
+  fp.poll_tx = ticks32(poll_rmarker_);
+  fp.resp_rx = ticks32(response.rmarker);
+  fp.final_tx = ticks32(final_rmarker);
+  uwb::Frame f;
+  f.src = poll_src_;
+  f.dst = poll_dst_;
+  uwb::encode_final(fp, false, &f);
+  uint8_t bytes[uwb::kMaxFrameLength];
+  const size_t n = uwb::encode_frame(f, bytes, sizeof bytes);
+  const SimTime start = final_rmarker - frame_timing(config_.phy, static_cast<uint32_t>(n + uwb::kFcsLength)).preamble_and_sfd;
+  queue_.schedule_at(start, [this, f, start] {
+    uint8_t b[uwb::kMaxFrameLength];
+    const size_t len = uwb::encode_frame(f, b, sizeof b);
+    send(b, len, kAttackerAirKey + static_cast<uint32_t>(AttackKind::ForgeCoordinates), start);
+    ++counters_.finals_sent;
+  });
+}
+
+void Attacker::emit() {
+  int enabled[kAttackKindCount];
+  int n_enabled = 0;
+  for (int k = 0; k < kAttackKindCount; ++k) {
+    if (config_.kinds & (1u << k)) enabled[n_enabled++] = k;
+  }
+  const auto kind = static_cast<AttackKind>(enabled[rng_.next_u64() % static_cast<uint64_t>(n_enabled)]);
+  auto t = std::make_shared<Transmission>();
+  t->sender_key = kAttackerAirKey + static_cast<uint32_t>(kind);
+  const size_t n = forge(kind, t->bytes.data());
+  SimTime busy = 0;
+  if (n > 0) {
+    t->frame_length = static_cast<uint16_t>(n + uwb::kFcsLength);
+    const FrameTiming timing = frame_timing(config_.phy, t->frame_length);
+    t->start = queue_.now();
+    t->rmarker = t->start + timing.preamble_and_sfd;
+    t->end = t->rmarker + timing.phr_and_data;
+    if (kind == AttackKind::ForgeCoordinates) poll_rmarker_ = t->rmarker;
+    ++counters_.sent[static_cast<int>(kind)];
+    medium_.transmit(t, config_.position);
+    busy = timing.total();
+  }
+  next_ = queue_.schedule_in(busy + from_seconds(rng_.exponential(1.0 / config_.rate_hz)), [this] { emit(); });
+}
+
+}  // namespace landloc::sim

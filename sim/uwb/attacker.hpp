@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// An attacker who speaks the USL protocol (issue 18), unlike ForeignTransmitter's other systems:
+// one radio that listens to the swarm and, at a mean rate (Poisson arrivals), transmits
+//   - replays of trusted frames it recorded (byte for byte: a valid tag, an old counter),
+//   - forged coordinate polls (RangeInitCoords) under a real AD's id, announcing a position 3 m
+//     off, to a mission-drone; when the MD answers, the attacker sends the Final3 (true
+//     timestamps from its own antenna), so the MD fuses a range to a false anchor position,
+//   - forged MD-count broadcasts under AD0's id (n = 1: the ADs would stop serving all but MD0),
+//   - forged ASL start / coordinates broadcasts under AD0's id.
+// It knows the frame format, not the key: its forgeries carry a trailer computed with a key of
+// its own (`authenticated`), or none. Its frames go out under kAttackerAirKey + kind, which
+// lets the simulator (never the firmware) tell them from genuine ones.
+// A replay of a frame that a receiver never got (lost, collided) before the sender's next frame
+// reached it carries a fresh counter and is accepted: its content is genuine, only late. A
+// counter cannot tell late from fresh without a shared time; see README "Security".
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/uwb/frame_auth.hpp"
+#include "sim/event_queue.hpp"
+#include "sim/random.hpp"
+#include "sim/uwb/dw1000_timing.hpp"
+#include "sim/uwb/medium.hpp"
+
+namespace landloc::sim {
+
+// Its frames go out under kAttackerAirKey + kind (AttackKind), so that the simulator can tell a
+// replay (authentic bytes, late) from a forgery when a node accepts one.
+inline constexpr uint32_t kAttackerAirKey = 0xA77AC4E0u;
+constexpr bool is_attacker_air_key(uint32_t key) { return (key & ~3u) == kAttackerAirKey; }
+
+enum class AttackKind : uint8_t { Replay = 0, ForgeCoordinates, InjectMdCount, InjectAsl };
+inline constexpr int kAttackKindCount = 4;
+const char* to_string(AttackKind kind);  // "replay", "forge-coordinates", "md-count", "asl"
+bool parse_attack_kind(const std::string& name, AttackKind* out);
+
+struct AttackerConfig {
+  double rate_hz = 0.0;                 // 0: no attacker
+  uint8_t kinds = 0x0F;                 // bit k: AttackKind k is used (each frame picks one at random)
+  Eigen::Vector3d position{0.5, -0.5, 1.0};  // above the arena: every receiver hears it
+  uint8_t anchors = 4;                  // AD ids 0 … anchors − 1 are impersonated
+  uint8_t first_md_id = 10;
+  uint8_t mission_drones = 4;
+  bool authenticated = true;            // forgeries carry a trailer under the attacker's own key
+  PhyConfig phy{};
+};
+
+struct AttackerCounters {
+  uint64_t sent[kAttackKindCount] = {};
+  uint64_t recorded = 0;         // trusted frames overheard (replay material)
+  uint64_t nothing_to_replay = 0;  // a replay was due before anything was recorded
+  uint64_t finals_sent = 0;        // a forged poll was answered: the attacker completed the DS-TWR
+  uint64_t total_sent() const { return sent[0] + sent[1] + sent[2] + sent[3]; }
+};
+
+class Attacker final : public AirReceiver {
+ public:
+  Attacker(EventQueue& queue, Medium& medium, const AttackerConfig& config, uint64_t run_seed);
+  ~Attacker();
+  Attacker(const Attacker&) = delete;
+  Attacker& operator=(const Attacker&) = delete;
+  void start();
+  void stop();
+  const AttackerCounters& counters() const { return counters_; }
+
+  // AirReceiver: overhear (no collisions modelled on the attacker's side: a best case for it).
+  uint32_t air_key() const override { return kAttackerAirKey; }
+  Eigen::Vector3d air_position() const override { return config_.position; }
+  void on_arrival_start(const std::shared_ptr<const Arrival>&) override {}
+  void on_arrival_end(const std::shared_ptr<const Arrival>& arrival) override;
+
+ private:
+  void emit();
+  size_t forge(AttackKind kind, uint8_t* out);
+  void send(const uint8_t* bytes, size_t n, uint32_t air_key, SimTime start);
+  void complete_exchange(const Arrival& response);
+  size_t finish_forgery(const uwb::Frame& frame, uint8_t* out);
+
+  EventQueue& queue_;
+  Medium& medium_;
+  AttackerConfig config_;
+  Rng rng_;
+  uwb::FrameAuth wrong_key_;
+  EventId next_ = kNoEvent;
+  bool attached_ = false;
+  static constexpr size_t kRecordings = 64;
+  std::vector<std::array<uint8_t, uwb::kMaxFrameLength>> recorded_;
+  std::vector<uint16_t> recorded_length_;
+  size_t record_next_ = 0;
+  // The last forged poll: a Response to it lets the attacker finish the exchange with a Final3
+  // carrying its own (true) timestamps, so the MD gets a range from the attacker's antenna to
+  // go with the announced (false) anchor position.
+  bool poll_pending_ = false;
+  uint8_t poll_src_ = 0, poll_dst_ = 0, poll_sequence_ = 0;
+  SimTime poll_rmarker_ = 0;
+  AttackerCounters counters_{};
+};
+
+}  // namespace landloc::sim

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+// The attacker scenarios of scenarios/faults/ (issue 18), flown with a 12 s circle (the missions
+// still last > 17.2 s, so every DW1000 clock wraps its 40 bits once): with frame authentication
+// every attacker frame is rejected, no genuine frame is, AD0's reboot (new epoch) included, and
+// the localization stays within 5 % of the attacker-free twin on the same seed; without it the
+// same attacker visibly wins.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sim/mission.hpp"
+#include "sim/scenario.hpp"
+
+namespace landloc::sim {
+namespace {
+
+constexpr double kCircleS = 12.0;
+constexpr double kClockWrapS = 17.2;  // 2^40 ticks (REFERENCE.md §3)
+
+struct Flown {
+  MissionResult attacked, twin;
+};
+
+Flown fly(const std::string& name) {
+  const ScenarioResult s = load_scenario(std::string(LANDLOC_SOURCE_DIR) + "/scenarios/faults/" + name + ".yaml");
+  EXPECT_TRUE(s.ok) << s.error;
+  MissionConfig c = s.config;
+  c.circle_duration_s = kCircleS;
+  MissionConfig twin = c;
+  twin.faults.attacker = AttackerConfig{};  // same seed, same security, no attacker
+  return {run_mission(c), run_mission(twin)};
+}
+
+double l_rmse(const MissionResult& r) {
+  double se = 0;
+  int k = 0;
+  for (const auto& md : r.mds) {
+    for (const auto& x : md.log) {
+      if (x.t_s < md.eval_from_s || x.t_s > md.eval_to_s) continue;
+      se += (x.estimate - x.truth).squaredNorm();
+      ++k;
+    }
+  }
+  return k > 0 ? std::sqrt(se / k) : NAN;
+}
+
+uint64_t rejected(const SecurityOutcome& s, uwb::AuthReject r) { return s.rejected[static_cast<int>(r)]; }
+
+// Ranges the MDs fused to the attacker's announced anchor position (y = −3 m, x in 3…4 m).
+int forged_ranges(const MissionResult& r) {
+  int n = 0;
+  for (const auto& md : r.mds) {
+    for (const auto& x : md.range_log) n += std::abs(x.anchor_m.y() + 3.0) < 1e-3 && x.anchor_m.x() >= 2.999;
+  }
+  return n;
+}
+
+void expect_all_rejected_and_bounded(const Flown& f) {
+  ASSERT_TRUE(f.attacked.error.empty()) << f.attacked.error;
+  ASSERT_TRUE(f.twin.error.empty()) << f.twin.error;
+  const SecurityOutcome& s = f.attacked.security;
+  ASSERT_TRUE(s.enabled);
+  ASSERT_TRUE(s.attacker_active);
+  EXPECT_GT(f.attacked.sim_seconds, kClockWrapS);
+  EXPECT_GT(s.attacker.total_sent(), 1000u);
+  for (int k = 0; k < kAttackKindCount; ++k) EXPECT_GT(s.attacker.sent[k], 0u) << to_string(static_cast<AttackKind>(k));
+  EXPECT_EQ(s.forgeries_taken, 0u) << "a node acted on a forged trusted frame";
+  // A Final3 (untrusted: timestamps) is answered to the attacker only when it guesses the
+  // sequence of a genuine exchange (1/256) and races the real final: rare, and documented.
+  EXPECT_LE(s.untrusted_forgeries_taken, 3u);
+  EXPECT_EQ(s.attacker_accepted, 0u);
+  // Replays pass only as the first copy a receiver gets of a frame (an AD with its radio off, an
+  // MD busy in another exchange, a collision): genuine content, late; the rest are rejected.
+  ::testing::Test::RecordProperty("replays_of_unseen_frames_accepted", std::to_string(s.replays_accepted));
+  EXPECT_EQ(forged_ranges(f.attacked), 0);
+  EXPECT_GT(s.attacker_rejected, s.attacker.total_sent());  // each frame reaches several receivers
+  EXPECT_EQ(s.false_rejections, 0u);
+  EXPECT_EQ(f.twin.security.false_rejections, 0u);
+  EXPECT_EQ(f.twin.security.attacker_rejected + f.twin.security.false_rejections, 0u);
+  uint64_t total = 0;
+  for (uint64_t r : f.twin.security.rejected) total += r;
+  EXPECT_EQ(total, 0u) << "the attacker-free twin rejected a genuine frame";
+  EXPECT_GT(rejected(s, uwb::AuthReject::BadMac), 0u);
+  EXPECT_GT(rejected(s, uwb::AuthReject::Replay), 0u);
+  EXPECT_GT(f.twin.security.accepted, 1000u);
+  const double a = l_rmse(f.attacked), b = l_rmse(f.twin);
+  ::testing::Test::RecordProperty("l_rmse_attacked_m", std::to_string(a));
+  ::testing::Test::RecordProperty("l_rmse_twin_m", std::to_string(b));
+  EXPECT_LT(a, 1.05 * b) << "attacked " << a << " m vs twin " << b << " m";
+}
+
+TEST(Attacker, SecuredAutomaticLandingRejectsEveryAttackerFrame) {
+  const Flown f = fly("attacker_secured");
+  expect_all_rejected_and_bounded(f);
+  // AD0 rebooted mid-service: its new epoch is accepted, its old frames (replayed) are stale.
+  EXPECT_TRUE(f.attacked.security.rebooted);
+  EXPECT_TRUE(f.twin.security.rebooted);
+  EXPECT_GT(rejected(f.attacked.security, uwb::AuthReject::StaleEpoch), 0u);
+}
+
+TEST(Attacker, SecuredSelfLocalizingRejectsEveryAttackerFrame) {
+  const Flown f = fly("attacker_secured_asl");
+  expect_all_rejected_and_bounded(f);
+}
+
+TEST(Attacker, WithoutSecurityTheAttackerWins) {
+  const Flown f = fly("attacker_unsecured");
+  ASSERT_TRUE(f.twin.error.empty()) << f.twin.error;
+  const SecurityOutcome& s = f.attacked.security;
+  EXPECT_FALSE(s.enabled);
+  EXPECT_GT(s.forgeries_taken, 100u);
+  EXPECT_GT(s.attacker.finals_sent, 20u);
+  // The MDs fused ranges to a point where no anchor stands: the attack visibly works.
+  EXPECT_GT(forged_ranges(f.attacked), 10);
+  EXPECT_EQ(forged_ranges(f.twin), 0);
+  ::testing::Test::RecordProperty("forged_ranges_fused", std::to_string(forged_ranges(f.attacked)));
+  ::testing::Test::RecordProperty("l_rmse_attacked_m", std::to_string(l_rmse(f.attacked)));
+  ::testing::Test::RecordProperty("l_rmse_twin_m", std::to_string(l_rmse(f.twin)));
+}
+
+TEST(Attacker, SecurityWithoutKeyIsAClearError) {
+  MissionConfig c;
+  c.security.enabled = true;
+  const MissionResult r = run_mission(c);
+  EXPECT_NE(r.error.find("key_hex"), std::string::npos) << r.error;
+  const ScenarioResult s = parse_scenario("system: ideal-landing\nsecurity: {enabled: true}\n", "x.yaml");
+  EXPECT_FALSE(s.ok);
+  EXPECT_NE(s.error.find("security.key_hex"), std::string::npos) << s.error;
+}
+
+}  // namespace
+}  // namespace landloc::sim
