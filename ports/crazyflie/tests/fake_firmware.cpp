@@ -75,6 +75,7 @@ std::string fmt_float(const char* name, float a, float b, float c = 0.0f, float 
 extern "C" {
 
 landloc_params_t landlocParams = {};
+landloc_sec_log_t landlocSecLog = {};
 uwbAlgorithm_t uwbTwrTagAlgorithm = {};
 
 BaseType_t xTaskCreate(TaskFunction_t pxTaskCode, const char* const, const uint16_t, void* const, UBaseType_t,
