@@ -59,7 +59,10 @@ void Cmac::clear() {
   aes_.clear();
   volatile uint8_t* a = k1_;
   volatile uint8_t* b = k2_;
-  for (size_t i = 0; i < kAesBlockLength; ++i) a[i] = b[i] = 0;
+  for (size_t i = 0; i < kAesBlockLength; ++i) {
+    a[i] = 0;
+    b[i] = 0;
+  }
   has_key_ = false;
 }
 
