@@ -144,6 +144,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system: lps\nranging:\n  mode: broadcast-twr\n", "ranging.mode", 3},     // not built yet
         BadCase{"system: lps\nranging:\n  mod: tdoa\n", "ranging.mod", 3},                // misspelt key
         BadCase{"system: lps\nranging:\n  beacon_cycle_us: 1000\n", "ranging.beacon_cycle_us", 3},  // < 6 slots
+        // Issue 18: the key, the attacker.
+        BadCase{"system: lps\nsecurity:\n  enabled: true\n", "security.key_hex", 3},  // enabled without a key
+        BadCase{"system: lps\nsecurity:\n  key_hex: \"0011\"\n", "security.key_hex", 3},  // too short
+        BadCase{"system: lps\nsecurity:\n  key_hex: \"000102030405060708090a0b0c0d0eZZ\"\n", "security.key_hex", 3},
+        BadCase{"system: lps\nsecurity:\n  key_hex: [1, 2]\n", "security.key_hex", 3},
+        BadCase{"system: lps\nsecurity:\n  enabled: maybe\n", "security.enabled", 3},
+        BadCase{"system: lps\nsecurity:\n  key: \"00\"\n", "security.key", 3},  // unknown key
+        BadCase{"system: lps\nsecurity:\n  reboot_after_s: -1\n", "security.reboot_after_s", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: {kinds: [replay]}\n", "faults.attacker.rate_hz", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: {rate_hz: 0}\n", "faults.attacker.rate_hz", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: {rate_hz: 10, kinds: [jam]}\n", "faults.attacker.kinds", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: {rate_hz: 10, kinds: replay}\n", "faults.attacker.kinds", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: {rate_hz: 10, kinds: []}\n", "faults.attacker.kinds", 3},
+        BadCase{"system: lps\nfaults:\n  attacker: 5\n", "faults.attacker", 3},
         BadCase{"- system: lps\n", "map", 1},                                             // not a map at all
         BadCase{"system: lps\ncircle: {radius_m: 1.5\n", "YAML", 3},  // broken YAML: where the parser stopped
         // Found by fuzz/scenario_parser_fuzz.cpp: a map as a key used to end the program.

@@ -139,7 +139,9 @@ static uint32_t landloc_on_event(dwDevice_t*, uwbEvent_t event) {
     return MAX_TIMEOUT;
   }
   g_algorithm.update_config(landloc::cf::app_config_from(landlocParams));
-  return g_algorithm.on_event(static_cast<landloc::cf::LocoEvent>(event));
+  const uint32_t wait_ms = g_algorithm.on_event(static_cast<landloc::cf::LocoEvent>(event));
+  landloc::cf::publish_security_log(g_algorithm, &landlocSecLog);
+  return wait_ms;
 }
 
 // Not OK without the app task: an AD would never fly nor serve.
