@@ -48,6 +48,8 @@ int config_refusals(const landloc_params_t& p, const char* out[kMaxRefusals]) {
   say(!(p.stdDev > 0.0f), "LANDLOC: stdDev not > 0: 0.10 m");
   say(!(p.height > 0.1f) || !(p.flyTime > 1.0f), "LANDLOC: height <= 0.1 m or flyTime <= 1 s: raised to 0.1 m / 1 s");
   return n;
+}
+
 void publish_security_log(const LocoAlgorithm& algo, landloc_sec_log_t* log) {
   const uwb::AuthCounters& a = algo.auth_counters();
   log->sealed = a.sealed;
