@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "sim/uwb/attacker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -69,9 +70,11 @@ void Attacker::on_arrival_end(const std::shared_ptr<const Arrival>& arrival) {
   }
   const uint8_t type = static_cast<uint8_t>(t.bytes[3] & ~uwb::kAuthFlag);
   if (!uwb::is_known_frame_type(type) || !uwb::is_trusted_frame_type(static_cast<uwb::FrameType>(type))) return;
-  recorded_[record_next_] = t.bytes;
-  recorded_length_[record_next_] = t.frame_length;
-  record_next_ = (record_next_ + 1) % kRecordings;
+  // The first kArchived frames stay (slots kRecent…); later ones cycle through the ring.
+  const size_t slot = counters_.recorded < kArchived ? kRecent + counters_.recorded : record_next_;
+  recorded_[slot] = t.bytes;
+  recorded_length_[slot] = t.frame_length;
+  if (counters_.recorded >= kArchived) record_next_ = (record_next_ + 1) % kRecent;
   ++counters_.recorded;
 }
 
@@ -85,12 +88,16 @@ size_t Attacker::forge(AttackKind kind, uint8_t* out) {
   const uint8_t anchors = config_.anchors == 0 ? 1 : config_.anchors;
   switch (kind) {
     case AttackKind::Replay: {
-      const uint64_t have = counters_.recorded < kRecordings ? counters_.recorded : kRecordings;
-      if (have == 0) {
+      if (counters_.recorded == 0) {
         ++counters_.nothing_to_replay;
         return 0;
       }
-      const size_t k = static_cast<size_t>(rng_.next_u64() % have);
+      // One replay in four from the archive, the rest from the latest frames.
+      const uint64_t archived = counters_.recorded < kArchived ? counters_.recorded : kArchived;
+      const uint64_t recent = counters_.recorded > kArchived ? std::min<uint64_t>(counters_.recorded - kArchived, kRecent) : 0;
+      const uint64_t draw = rng_.next_u64();
+      const size_t k = recent == 0 || draw % 4 == 0 ? kRecent + static_cast<size_t>((draw / 4) % archived)
+                                                    : static_cast<size_t>((draw / 4) % recent);
       const uint16_t n = static_cast<uint16_t>(recorded_length_[k] - uwb::kFcsLength);
       for (uint16_t i = 0; i < n; ++i) out[i] = recorded_[k][i];
       return n;

@@ -88,7 +88,12 @@ class Attacker final : public AirReceiver {
   uwb::FrameAuth wrong_key_;
   EventId next_ = kNoEvent;
   bool attached_ = false;
-  static constexpr size_t kRecordings = 64;
+  // Recordings: the 64 latest trusted frames (a ring), plus the first kArchived ever heard, kept
+  // for the whole mission: a replay of old material is what a counter epoch must stop after a
+  // reboot, and the ring alone turns over in ≈ 0.2 s at the paper's poll rate.
+  static constexpr size_t kRecent = 64;
+  static constexpr size_t kArchived = 16;
+  static constexpr size_t kRecordings = kRecent + kArchived;
   std::vector<std::array<uint8_t, uwb::kMaxFrameLength>> recorded_;
   std::vector<uint16_t> recorded_length_;
   size_t record_next_ = 0;

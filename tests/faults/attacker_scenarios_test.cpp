@@ -22,11 +22,12 @@ struct Flown {
   MissionResult attacked, twin;
 };
 
-Flown fly(const std::string& name) {
+Flown fly(const std::string& name, int seed_offset = 0) {
   const ScenarioResult s = load_scenario(std::string(LANDLOC_SOURCE_DIR) + "/scenarios/faults/" + name + ".yaml");
   EXPECT_TRUE(s.ok) << s.error;
   MissionConfig c = s.config;
   c.circle_duration_s = kCircleS;
+  c.seed += static_cast<uint64_t>(seed_offset);
   MissionConfig twin = c;
   twin.faults.attacker = AttackerConfig{};  // same seed, same security, no attacker
   return {run_mission(c), run_mission(twin)};
@@ -84,10 +85,22 @@ void expect_all_rejected_and_bounded(const Flown& f) {
   EXPECT_GT(rejected(s, uwb::AuthReject::BadMac), 0u);
   EXPECT_GT(rejected(s, uwb::AuthReject::Replay), 0u);
   EXPECT_GT(f.twin.security.accepted, 1000u);
-  const double a = l_rmse(f.attacked), b = l_rmse(f.twin);
+}
+
+// The localization with the attacker against its twin, over three seeds: the attacker's frames,
+// rejected or not, still take airtime and collide with genuine ones, so a single seed moves by a
+// few per cent either way; the mean over seeds is what the 5 % bound (issue 18) speaks of.
+void expect_l_rmse_within_5_percent(const std::string& name) {
+  double a = 0, b = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Flown f = fly(name, k);
+    ASSERT_TRUE(f.attacked.error.empty() && f.twin.error.empty()) << f.attacked.error << f.twin.error;
+    a += l_rmse(f.attacked) / 3;
+    b += l_rmse(f.twin) / 3;
+  }
   ::testing::Test::RecordProperty("l_rmse_attacked_m", std::to_string(a));
   ::testing::Test::RecordProperty("l_rmse_twin_m", std::to_string(b));
-  EXPECT_LT(a, 1.05 * b) << "attacked " << a << " m vs twin " << b << " m";
+  EXPECT_LT(a, 1.05 * b) << "attacked " << a << " m vs twin " << b << " m (mean of 3 seeds)";
 }
 
 TEST(Attacker, SecuredAutomaticLandingRejectsEveryAttackerFrame) {
@@ -97,11 +110,13 @@ TEST(Attacker, SecuredAutomaticLandingRejectsEveryAttackerFrame) {
   EXPECT_TRUE(f.attacked.security.rebooted);
   EXPECT_TRUE(f.twin.security.rebooted);
   EXPECT_GT(rejected(f.attacked.security, uwb::AuthReject::StaleEpoch), 0u);
+  expect_l_rmse_within_5_percent("attacker_secured");
 }
 
 TEST(Attacker, SecuredSelfLocalizingRejectsEveryAttackerFrame) {
   const Flown f = fly("attacker_secured_asl");
   expect_all_rejected_and_bounded(f);
+  expect_l_rmse_within_5_percent("attacker_secured_asl");
 }
 
 TEST(Attacker, WithoutSecurityTheAttackerWins) {

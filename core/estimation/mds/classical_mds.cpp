@@ -54,7 +54,7 @@ void classical_mds(const DistanceMatrix& d, int dims, MdsWorkspace& work, MdsRes
   // Only the top `dims` eigenpairs are needed (paper §IV-C: X = V·√Λ of the largest ones):
   // subspace iteration costs O(n²·dims) per iteration where full Jacobi cost O(n³) per sweep.
   TopEigen& eig = work.eigen;
-  eig = top_symmetric_eigen(B, dims);
+  top_symmetric_eigen(B, dims, work.eigen_work, eig);
   if (!eig.converged) {
     out.status = MdsStatus::Degenerate;
     return;

@@ -38,6 +38,7 @@ struct MdsWorkspace {
   DistanceMatrix squared;
   DistanceMatrix centred;
   TopEigen eigen;  // the top `dims` eigenpairs (top_eigen.hpp)
+  TopEigenWork eigen_work;
 };
 
 // `dims` is 2 (anchors at one height: the paper's hovering ADs) or 3.

@@ -223,7 +223,9 @@ bool ShapeRefiner::iterate() {
   build_normal(true);
   const float c = build_gauge();
   for (int attempt = 0; attempt < 8; ++attempt) {
-    factor_.noalias() = c * gauge_ * gauge_.transpose();
+    // Coefficient-wise (lazy) product: at 48 × 6 Eigen would pick its blocked GEMM, whose scratch
+    // can come from the heap (malloc is referenced), which core/ must never call.
+    factor_.noalias() = (c * gauge_).lazyProduct(gauge_.transpose());
     factor_ += normal_;
     for (int p = 0; p < P; ++p) factor_(p, p) += mu_ * normal_(p, p);
     for (int i = 0; i < n; ++i) {
@@ -264,7 +266,9 @@ bool ShapeRefiner::rigid() {
   const int n = pairs_.n, d = config_.dims;
   build_normal(true);
   const float c = build_gauge();
-  factor_.noalias() = c * gauge_ * gauge_.transpose();
+  // Coefficient-wise (lazy) product: at 48 × 6 Eigen would pick its blocked GEMM, whose scratch
+  // can come from the heap (malloc is referenced), which core/ must never call.
+  factor_.noalias() = (c * gauge_).lazyProduct(gauge_.transpose());
   factor_ += normal_;
   for (int i = 0; i < n; ++i) {
     if (active_[i]) continue;

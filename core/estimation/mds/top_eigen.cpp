@@ -87,52 +87,70 @@ void orthonormalize(Block& v, int n, int k) {
   }
 }
 
-TopEigen iterate_subspace(const SymmetricMatrix& a, int k, int max_iterations, float tolerance);
+// Subspace iteration on a + shift·I (the shift applied on the fly: no shifted copy of a).
+void iterate_subspace(const SymmetricMatrix& a, float shift, int k, int max_iterations, float tolerance,
+                      TopEigenWork& work, TopEigen& out);
 
 }  // namespace
 
 TopEigen top_symmetric_eigen(const SymmetricMatrix& a, int k, int max_iterations, float tolerance) {
+  TopEigenWork work;
+  TopEigen out;
+  top_symmetric_eigen(a, k, work, out, max_iterations, tolerance);
+  return out;
+}
+
+void top_symmetric_eigen(const SymmetricMatrix& a, int k, TopEigenWork& work, TopEigen& out, int max_iterations,
+                         float tolerance) {
   // Subspace iteration finds the eigenvalues of largest magnitude. A noisy MDS matrix can have a
   // negative eigenvalue larger in magnitude than its smallest layout eigenvalue; then it shows
   // among the Ritz values, and the iteration is repeated on a + σI, σ = its magnitude (the most
   // negative eigenvalue is the negative one of largest magnitude, so a + σI has no negative part
   // to speak of and its top k are the algebraic top k of a, shifted by σ).
-  TopEigen out = iterate_subspace(a, k, max_iterations, tolerance);
-  if (k < 1 || out.values.size() != k || !(out.values(k - 1) < 0.0f)) return out;
+  iterate_subspace(a, 0.0f, k, max_iterations, tolerance, work, out);
+  if (k < 1 || out.values.size() != k || !(out.values(k - 1) < 0.0f)) return;
   const float sigma = -out.values(k - 1);
   const int used = out.iterations;
-  SymmetricMatrix shifted = a;
-  shifted.diagonal().array() += sigma;
-  out = iterate_subspace(shifted, k, max_iterations, tolerance);
+  iterate_subspace(a, sigma, k, max_iterations, tolerance, work, out);
   out.values.array() -= sigma;
   out.iterations += used;
-  return out;
 }
 
 namespace {
 
-TopEigen iterate_subspace(const SymmetricMatrix& a, int k, int max_iterations, float tolerance) {
-  TopEigen out;
+void iterate_subspace(const SymmetricMatrix& a, float shift, int k, int max_iterations, float tolerance,
+                      TopEigenWork& work, TopEigen& out) {
+  out.values.resize(0);
+  out.vectors.resize(0, 0);
+  out.iterations = 0;
+  out.converged = false;
   const int n = static_cast<int>(a.rows());
-  if (k < 1 || k > kMaxTopEigenpairs || n < k || n > kMaxEigenSize || a.cols() != n) return out;
+  if (k < 1 || k > kMaxTopEigenpairs || n < k || n > kMaxEigenSize || a.cols() != n) return;
   const float* A = a.data();  // column-major, leading dimension n; symmetric, so column r = row r
   // Start: columns of a chosen greedily by their norm left after projecting out those chosen.
-  Block v = {}, w = {}, tmp = {};
+  Block& v = work.v;
+  Block& w = work.w;
+  Block& tmp = work.tmp;
+  for (int m = 0; m < kMaxEigenSize; ++m) {
+    for (int j = 0; j < kMaxTopEigenpairs; ++j) v[m][j] = w[m][j] = tmp[m][j] = 0.0f;
+  }
   for (int j = 0; j < k; ++j) {
     int best = 0;
     float best_norm = -1.0f;
     for (int c = 0; c < n; ++c) {
       const float* col = A + c * n;
       float r = 0.0f;
-      for (int m = 0; m < n; ++m) r += col[m] * col[m];
+      // Column c of a + shift·I.
+      const auto at = [col, c, shift](int m) { return col[m] + (m == c ? shift : 0.0f); };
+      for (int m = 0; m < n; ++m) r += at(m) * at(m);
       for (int l = 0; l < j; ++l) {
         float p = 0.0f;
-        for (int m = 0; m < n; ++m) p += v[m][l] * col[m];
+        for (int m = 0; m < n; ++m) p += v[m][l] * at(m);
         r -= p * p;
       }
       if (r > best_norm) best_norm = r, best = c;
     }
-    for (int m = 0; m < n; ++m) v[m][j] = A[best * n + m];
+    for (int m = 0; m < n; ++m) v[m][j] = A[best * n + m] + (m == best ? shift : 0.0f);
     orthonormalize(v, n, j + 1);
   }
   Small t = Small::Zero(), q;
@@ -146,9 +164,9 @@ TopEigen iterate_subspace(const SymmetricMatrix& a, int k, int max_iterations, f
         s1 += row[c] * v[c][1];
         s2 += row[c] * v[c][2];
       }
-      w[r][0] = s0;
-      w[r][1] = s1;
-      w[r][2] = s2;
+      w[r][0] = s0 + shift * v[r][0];
+      w[r][1] = s1 + shift * v[r][1];
+      w[r][2] = s2 + shift * v[r][2];
     }
     for (int p = 0; p < k; ++p) {
       for (int r = p; r < k; ++r) t(p, r) = t(r, p) = dot_columns(v, p, w, r, n);
@@ -203,7 +221,6 @@ TopEigen iterate_subspace(const SymmetricMatrix& a, int k, int max_iterations, f
   for (int m = 0; m < n; ++m) {
     for (int j = 0; j < k; ++j) out.vectors(m, j) = v[m][j];
   }
-  return out;
 }
 
 }  // namespace

@@ -26,8 +26,18 @@ struct TopEigen {
   bool converged = false;   // every residual ‖A v − λ v‖ ≤ tolerance · |λ_max|
 };
 
+// The iteration's three n × k blocks. On the drone the caller keeps them (MdsWorkspace), so the
+// solve stays within the Loco deck task's small stack (ctest crazyflie_port_stack_budget).
+struct TopEigenWork {
+  float v[kMaxEigenSize][kMaxTopEigenpairs];
+  float w[kMaxEigenSize][kMaxTopEigenpairs];
+  float tmp[kMaxEigenSize][kMaxTopEigenpairs];
+};
+
 // k in 1..3 and k ≤ n ≤ 16; otherwise returns converged = false with no vectors.
+void top_symmetric_eigen(const SymmetricMatrix& a, int k, TopEigenWork& work, TopEigen& out, int max_iterations = 60,
+                         float tolerance = 3e-6f);
 TopEigen top_symmetric_eigen(const SymmetricMatrix& a, int k, int max_iterations = 60,
-                             float tolerance = 3e-6f);
+                             float tolerance = 3e-6f);  // its workspace on the stack (host)
 
 }  // namespace landloc::est
