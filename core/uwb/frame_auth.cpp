@@ -68,7 +68,8 @@ size_t FrameAuth::seal(const Frame& frame, uint8_t* out, size_t capacity) {
   uint8_t tag[security::kCmacLength];
   cmac_.compute(out, n + kFreshnessLength, tag);
   for (size_t i = 0; i < kTagLength; ++i) out[n + kFreshnessLength + i] = tag[i];
-  // The counter runs out after 2^24 frames (≈ 56 h at 83 polls/s): start a new epoch.
+  // The 24-bit counter runs out after 2^24 sealed frames — ≈ 56 h for an AD polling 4 MDs (one
+  // sealed poll per 12 ms, paper §IV) — then the sender moves to the next epoch.
   if (counter_ == kMaxCounter) {
     counter_ = 0;
     epoch_ = static_cast<uint8_t>(epoch_ + 1);

@@ -39,8 +39,8 @@ inline constexpr size_t kMaxAuthPayloadLength = kMaxPayloadLength - kAuthTrailer
 inline constexpr uint32_t kMaxCounter = 0xFFFFFFu;
 
 // The frames whose content is trusted, and so must be authenticated when security is on: polls
-// carrying the anchor's coordinates, and every UserMessage (the swarm's MD-count broadcast, ASL
-// start / reports / coordinates, schedule messages: core/swarm/swarm_messages.hpp). A new trusted
+// carrying the anchor's coordinates, and every UserMessage (the swarm messages of
+// core/swarm/swarm_messages.hpp: the MD-count broadcast, ASL start / reports / coordinates). A new trusted
 // frame type is one more case here. Ranging frames without content (RangeInit, Response, Final,
 // Result) stay plain: their timestamps are physical (see above).
 constexpr bool is_trusted_frame_type(FrameType type) {
