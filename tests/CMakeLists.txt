@@ -54,7 +54,7 @@ include(${PROJECT_SOURCE_DIR}/ports/cortex-m4/mcu_tests.cmake OPTIONAL)
 include(${PROJECT_SOURCE_DIR}/ports/crazyflie/port_tests.cmake OPTIONAL)
 # Figure scripts (tools/), run with Debian's /usr/bin/python3; skipped (77) without matplotlib.
 add_test(NAME plot_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval/plot_scripts_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_scripts)
-set_tests_properties(plot_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)  # 75 s alone on the loaded 2-core machine
+set_tests_properties(plot_scripts PROPERTIES LABELS uninstrumented SKIP_RETURN_CODE 77 TIMEOUT 300)  # 75 s alone on the loaded 2-core machine
 
 # `landloc view`: its inputs, its data functions and its pages in headless Chromium (label viewer).
 add_subdirectory(viewer)

@@ -19,6 +19,6 @@ endif()
 add_test(NAME viewer_in_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.sh $<TARGET_FILE:landloc> ${PROJECT_SOURCE_DIR}
                  ${LANDLOC_VIEW_NODE_MODULES} ${CMAKE_CURRENT_BINARY_DIR}/browser ${viewer_cases})
-set_tests_properties(viewer_js_data PROPERTIES LABELS viewer SKIP_RETURN_CODE 77 TIMEOUT 60)
+set_tests_properties(viewer_js_data PROPERTIES LABELS "viewer;uninstrumented" SKIP_RETURN_CODE 77 TIMEOUT 60)
 # Four pages, one of 128 MDs; about 40 s on the idle machine, minutes while other builds run.
-set_tests_properties(viewer_in_chromium PROPERTIES LABELS viewer SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL ON)
+set_tests_properties(viewer_in_chromium PROPERTIES LABELS "viewer;uninstrumented" SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL ON)
