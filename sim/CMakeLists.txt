@@ -21,6 +21,7 @@ add_library(landloc_sim STATIC
   mission.cpp
   ranging_mode.cpp
   tdoa_ranging.cpp
+  broadcast_twr_ranging.cpp
   scenario.cpp
 )
 file(GLOB LANDLOC_SIM_AREAS CONFIGURE_DEPENDS

@@ -11,6 +11,7 @@
 #include "core/swarm/tdma_schedule.hpp"
 #include "sim/mission_security.hpp"
 #include "sim/paper_layout.hpp"
+#include "sim/broadcast_twr_ranging.hpp"
 #include "sim/tdoa_ranging.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
 
@@ -69,10 +70,6 @@ MissionResult run_mission(const MissionConfig& cfg) {
   }
   if (f.late_md_join_s >= 0.0 && cfg.mission_drones < 2) {
     out.error = "faults.late_md_join_s needs at least 2 mission-drones (the last one joins late)";
-    return out;
-  }
-  if (cfg.ranging.mode == RangingMode::BroadcastTwr) {
-    out.error = "ranging.mode broadcast-twr is not built yet (issue 14, item 3)";
     return out;
   }
   if (cfg.security.enabled && !cfg.security.has_key) {
@@ -240,6 +237,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
   std::vector<std::unique_ptr<swarm::AnchorDroneRole>> serve(m);
   std::vector<double> ad_energy0(m);
   const std::unique_ptr<TdoaRanging> tdoa = make_tdoa_ranging(cfg.ranging, m, first_live);  // ranging: tdoa
+  const std::unique_ptr<BroadcastTwrRanging> btwr = make_broadcast_twr_ranging(cfg.ranging, m, first_live, n, kFirstMdId);
   for (int i = first_live; i < m; ++i) {
     if (!lps) {
       const Drone& d = *ad_drones[i];
@@ -249,6 +247,11 @@ MissionResult run_mission(const MissionConfig& cfg) {
     }
     if (tdoa) {
       tdoa->add_anchor(i, anchors[i], out.ads[i].announced);
+      ad_energy0[i] = energy_j(anchors[i], q);
+      continue;
+    }
+    if (btwr) {
+      btwr->add_anchor(i, anchors[i], out.ads[i].announced);
       ad_energy0[i] = energy_j(anchors[i], q);
       continue;
     }
@@ -267,8 +270,9 @@ MissionResult run_mission(const MissionConfig& cfg) {
     dev->set_handler(serve[i].get());
     ad_energy0[i] = energy_j(dev, q);
   }
-  if (tdoa) {
-    tdoa->start_anchors();
+  if (tdoa || btwr) {
+    if (tdoa) tdoa->start_anchors();
+    if (btwr) btwr->start_anchors();
   } else {
     for (int i = m - 1; i >= first_live + 1; --i) anchors[i]->arm_timeout(serve[i]->start(anchors[i]->radio()));
     q.run_until(q.now() + from_microseconds(1000));
@@ -321,6 +325,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     if (late_join && j == n - 1) continue;  // powered on later (below)
     d->start();
     if (tdoa) tdoa->listen(*d);
+    if (btwr) btwr->poll(*d, j);
   }
   // While the ranges converge their EKFs on the ground, the MDs' commanders still rest where the
   // estimators started (the origin); once converged, the flight is planned from where each MD
@@ -355,6 +360,8 @@ MissionResult run_mission(const MissionConfig& cfg) {
       mds[j]->start();
       if (tdoa) {
         tdoa->listen(*mds[j]);  // nothing to announce: the ADs' schedule does not know the MDs
+      } else if (btwr) {
+        btwr->poll(*mds[j], j);  // its round was kept free; it finds it by listening one cycle
       } else {
         serve[first_live]->announce_mission_drones(static_cast<uint8_t>(n));
       }

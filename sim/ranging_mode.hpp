@@ -2,7 +2,7 @@
 // How the mission-drones get their UWB measurements (issue 14; scenario key `ranging`):
 // - tdma-twr: the paper's (§IV): AD0 polls MD_j, AD_i i·slot later; DS-TWR 3-way, 1/N per MD;
 // - tdoa: landed ADs beacon (core/swarm/beacon/), MDs only listen and fuse TDoAs;
-// - broadcast-twr: one poll, M staggered responses, one final (not built yet: refused by name).
+// - broadcast-twr: MDs poll all ADs at once, M staggered responses, one final (core/swarm/broadcast_twr/).
 #pragma once
 
 #include <cstdint>

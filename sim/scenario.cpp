@@ -201,8 +201,6 @@ ScenarioResult parse_scenario_document(const YAML::Node& root, const ScenarioLoc
       if (!k.IsScalar() || !parse_ranging_mode(k.Scalar(), &c.ranging.mode)) {
         in.fail(k, "ranging.mode", "must be tdma-twr, broadcast-twr or tdoa, got '" +
                                        (k.IsScalar() ? k.Scalar() : std::string("a non-scalar")) + "'");
-      } else if (c.ranging.mode == RangingMode::BroadcastTwr) {
-        in.fail(k, "ranging.mode", "broadcast-twr is not built yet (issue 14, item 3); use tdma-twr or tdoa");
       }
     }
     // Every AD beacons once per cycle in a 500 µs slot: six (LPS) need 3 ms (core/swarm/beacon).

@@ -20,6 +20,7 @@ add_executable(landloc_tests
   sim/sim_radio_test.cpp
   sim/reception_model_test.cpp
   sim/beacon_network_test.cpp
+  sim/broadcast_twr_network_test.cpp
   sim/twr_exchange_test.cpp
   sim/messaging_test.cpp
   sim/foreign_traffic_test.cpp

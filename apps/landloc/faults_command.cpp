@@ -54,6 +54,16 @@ int faults_command(const FaultsOptions& o) {
   if (ec) return fail(o.scenario_dir + ": " + ec.message());
   if (files.empty()) return fail(o.scenario_dir + ": no scenario files (*.yaml)");
   std::sort(files.begin(), files.end());
+  std::vector<sim::RangingMode> modes;  // empty: the scenario's own
+  if (o.ranging_mode == "all") {
+    modes = {sim::RangingMode::TdmaTwr, sim::RangingMode::BroadcastTwr, sim::RangingMode::Tdoa};
+  } else if (!o.ranging_mode.empty()) {
+    sim::RangingMode m{};
+    if (!sim::parse_ranging_mode(o.ranging_mode, &m)) {
+      return fail("--ranging-mode must be tdma-twr, broadcast-twr, tdoa or all, got '" + o.ranging_mode + "'");
+    }
+    modes = {m};
+  }
   std::vector<Case> cases;
   for (const auto& f : files) {
     const sim::ScenarioResult s = sim::load_scenario(f.string());
@@ -61,7 +71,15 @@ int faults_command(const FaultsOptions& o) {
     Case c{f.stem().string(), s.config, s.config};
     c.clean.channel = sim::ChannelParams{};
     c.clean.faults = sim::FaultConfig{};
-    cases.push_back(c);
+    if (modes.empty()) {
+      cases.push_back(c);
+      continue;
+    }
+    for (sim::RangingMode m : modes) {
+      Case cm = c;
+      cm.faulty.ranging.mode = cm.clean.ranging.mode = m;
+      cases.push_back(cm);
+    }
   }
 
   // Runs: case k, repetition r, faulty (0) or clean (1).
@@ -82,7 +100,7 @@ int faults_command(const FaultsOptions& o) {
   });
   std::fprintf(stderr, "\n");
 
-  std::printf("\n%-26s %-18s | %-13s | %-13s | %6s | %9s | %9s | %s\n", "fault", "system", "l-RMSE clean", "l-RMSE fault",
+  std::printf("\n%-26s %-18s %-13s | %-13s | %-13s | %6s | %9s | %9s | %s\n", "fault", "system", "ranging", "l-RMSE clean", "l-RMSE fault",
               "ratio", "max err m", "round ms", "completed");
   nlohmann::json rows = nlohmann::json::array();
   for (size_t i = 0; i < cases.size(); ++i) {
@@ -107,8 +125,8 @@ int faults_command(const FaultsOptions& o) {
     if (c) std::snprintf(cs, sizeof cs, "%5.1f ± %4.1f", 100 * c->mean, 100 * c->std);
     if (f) std::snprintf(fs, sizeof fs, "%5.1f ± %4.1f", 100 * f->mean, 100 * f->std);
     if (c && f) std::snprintf(ratio, sizeof ratio, "%.2f", f->mean / c->mean);
-    std::printf("%-26s %-18s | %-13s | %-13s | %6s | %9.2f | %9.1f | %zu/%d\n", cases[i].name.c_str(),
-                sim::to_string(cases[i].faulty.system), cs, fs, ratio, worst, r ? 1e3 * r->mean : 0.0, faulty.size(),
+    std::printf("%-26s %-18s %-13s | %-13s | %-13s | %6s | %9.2f | %9.1f | %zu/%d\n", cases[i].name.c_str(),
+                sim::to_string(cases[i].faulty.system), sim::to_string(cases[i].faulty.ranging.mode), cs, fs, ratio, worst, r ? 1e3 * r->mean : 0.0, faulty.size(),
                 o.repetitions);
     for (const auto& why : reasons) std::printf("    stopped: %s\n", why.c_str());
     // The attacker rows (issue 18): its frames, what the swarm acted on, rejections per reason.
@@ -138,6 +156,7 @@ int faults_command(const FaultsOptions& o) {
     if (sec.attacker_active) std::printf("    %s\n", security_line(sec).c_str());
     rows.push_back({{"fault", cases[i].name},
                     {"system", sim::to_string(cases[i].faulty.system)},
+                    {"ranging_mode", sim::to_string(cases[i].faulty.ranging.mode)},
                     {"mission_drones", cases[i].faulty.mission_drones},
                     {"repetitions", o.repetitions},
                     {"completed", faulty.size()},

@@ -13,6 +13,9 @@ struct FaultsOptions {
   std::string out_dir;
   int repetitions = 3;  // seeds: the scenario's seed, +1, …
   int jobs = 1;
+  // Empty: each scenario's own `ranging.mode`; a mode name: every scenario in that mode; "all":
+  // every scenario once per mode (issue 14, item 8), one row each.
+  std::string ranging_mode;
 };
 
 // 0: every scenario ran (missions that stop with a reason are reported, not errors);

@@ -346,6 +346,8 @@ int main(int argc, char** argv) {
   fc->add_option("--out", faults.out_dir, "output directory (faults.json)")->required();
   fc->add_option("--repetitions", faults.repetitions, "seeds per scenario (the file's seed, +1, …)");
   fc->add_option("--jobs", faults.jobs, "missions run in parallel");
+  fc->add_option("--ranging-mode", faults.ranging_mode,
+                 "run every scenario in this ranging mode (tdma-twr, broadcast-twr, tdoa) or in each (all)");
   app::RatesOptions rates;
   rates.jobs = jobs;
   auto* rc = app.add_subcommand("rates", "what the MDs' update rate costs (ideal landing, 4/8/16 MDs, channel variants)");
@@ -369,7 +371,7 @@ int main(int argc, char** argv) {
   mc->add_flag("--no-figures", merge_no_figures, "skip the matplotlib figures");
   app::ScaleOptions scale;
   scale.jobs = jobs;
-  auto* scl = app.add_subcommand("scale", "ranging modes (tdma-twr, tdoa) × 4 … 128 MDs, automatic landing");
+  auto* scl = app.add_subcommand("scale", "ranging modes (tdma-twr, broadcast-twr, tdoa) × 4 … 128 MDs, automatic landing");
   scl->add_option("--out", scale.out_dir, "output directory (scale.json)")->required();
   scl->add_option("--repetitions", scale.repetitions, "seeds per cell (1, 2, …)");
   scl->add_option("--circle-s", scale.circle_s, "circle duration, s");

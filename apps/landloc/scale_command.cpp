@@ -22,8 +22,7 @@ int fail(const std::string& message) {
   return 2;
 }
 
-// broadcast-twr is not built yet (issue 14, item 3): its rows are left out, not faked.
-constexpr sim::RangingMode kModes[] = {sim::RangingMode::TdmaTwr, sim::RangingMode::Tdoa};
+constexpr sim::RangingMode kModes[] = {sim::RangingMode::TdmaTwr, sim::RangingMode::BroadcastTwr, sim::RangingMode::Tdoa};
 constexpr int kMds[] = {4, 8, 16, 32, 64, 128};
 constexpr int kAnchors = 4;
 
@@ -118,7 +117,6 @@ int scale_command(const ScaleOptions& o) {
   const nlohmann::json j{{"system", "automatic-landing"},
                          {"circle_s", o.circle_s},
                          {"anchors", kAnchors},
-                         {"modes_not_built", {"broadcast-twr"}},
                          {"rows", rows}};
   if (!write_file_atomically(o.out_dir + "/scale.json", j.dump(2) + "\n", &error)) return fail(error);
   std::printf("wrote %s/scale.json\n", o.out_dir.c_str());

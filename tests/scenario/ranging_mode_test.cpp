@@ -71,35 +71,57 @@ double worst_error(const MissionResult& r) {
   return worst;
 }
 
-// The fault scenarios of issue 7 in tdoa mode (item 8): each completes and no estimate diverges.
-TEST(RangingMode, TdoaMissionsUnderFaultsDoNotDiverge) {
-  for (int k = 0; k < 4; ++k) {
+// The fault scenarios of issue 7 in the scalable modes (item 8; tdma-twr: tests/faults): each
+// completes and no estimate diverges.
+class RangingModeFaults : public ::testing::TestWithParam<RangingMode> {};
+
+TEST_P(RangingModeFaults, MissionsUnderFaultsDoNotDiverge) {
+  for (int k = 0; k < 5; ++k) {
     MissionConfig c;
     c.system = System::AutomaticLanding;
     c.mission_drones = 4;
     c.seed = 7;
     c.circle_duration_s = 8.0;
-    c.ranging.mode = RangingMode::Tdoa;
+    c.ranging.mode = GetParam();
     const char* what = "";
     switch (k) {
       case 0: c.channel.packet_loss = 0.3; what = "30 % loss"; break;
       case 1: c.faults.foreign_frames_hz = 1000.0; what = "foreign frames 1 kHz"; break;
       case 2: c.faults.crystal_ppm_max = 40.0; what = "±40 ppm"; break;
       case 3: c.faults.late_md_join_s = 4.0; what = "late MD"; break;
+      case 4: c.faults.ad_failure_index = 2; c.faults.ad_failure_after_s = 4.0; what = "AD2 dies"; break;
     }
     const MissionResult r = run_mission(c);
     ASSERT_TRUE(r.error.empty()) << what << ": " << r.error;
     EXPECT_LT(worst_error(r), 0.7) << what;
     EXPECT_LT(l_rmse(r), 0.35) << what;
-    for (const auto& md : r.mds) EXPECT_GT(md.tdoas, 1000u) << what;
+    for (const auto& md : r.mds) EXPECT_GT(md.tdoas + md.ranges, 1000u) << what;
   }
 }
 
-TEST(RangingMode, BroadcastTwrIsRefusedByName) {
+INSTANTIATE_TEST_SUITE_P(Modes, RangingModeFaults, ::testing::Values(RangingMode::Tdoa, RangingMode::BroadcastTwr),
+                         [](const auto& info) { return info.param == RangingMode::Tdoa ? std::string("tdoa") : std::string("broadcast_twr"); });
+
+TEST(RangingMode, BroadcastTwrMissionLocalizesAtAQuarterKilohertzPerMd) {
   MissionConfig c;
+  c.system = System::AutomaticLanding;
+  c.mission_drones = 8;
+  c.seed = 3;
+  c.circle_duration_s = 8.0;
   c.ranging.mode = RangingMode::BroadcastTwr;
   const MissionResult r = run_mission(c);
-  EXPECT_NE(r.error.find("broadcast-twr"), std::string::npos);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const double e = l_rmse(r);
+  RecordProperty("l_rmse_m", std::to_string(e));
+  EXPECT_LT(e, 0.3);
+  const double span = r.sim_seconds - r.serving_from_s;
+  for (const auto& md : r.mds) {
+    EXPECT_EQ(md.tdoas, 0u);
+    // 8 MDs × 2.07-ms rounds: 241 ranges/s when nothing is lost; the default channel's 1 % loss
+    // per frame (a range needs five) and the first listening cycle leave ≈ 225 (issue target 240).
+    EXPECT_GT(md.ranges / span, 210.0);
+    EXPECT_LT(md.uwb_power_w, 0.15);  // receivers on only while a frame is due
+  }
 }
 
 }  // namespace

@@ -51,6 +51,9 @@ TEST(Scenario, RangingModeDefaultsToThePapersTdmaAndParsesTdoa) {
   const ScenarioResult e = parse_scenario("system: lps\nranging:\n  mode: tdma-twr\n", "e.yaml");
   ASSERT_TRUE(e.ok) << e.error;
   EXPECT_EQ(e.config.ranging.mode, RangingMode::TdmaTwr);
+  const ScenarioResult b = parse_scenario("system: lps\nranging:\n  mode: broadcast-twr\n", "b.yaml");
+  ASSERT_TRUE(b.ok) << b.error;
+  EXPECT_EQ(b.config.ranging.mode, RangingMode::BroadcastTwr);
 }
 
 TEST(Scenario, DefaultsFillWhatIsNotGiven) {
@@ -141,7 +144,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system: lps\nranging: tdoa\n", "ranging", 2},                          // not a map
         BadCase{"system: lps\nranging:\n  mode: beacons\n", "ranging.mode", 3},           // unknown mode
         BadCase{"system: lps\nranging:\n  mode: [tdoa]\n", "ranging.mode", 3},            // wrong type
-        BadCase{"system: lps\nranging:\n  mode: broadcast-twr\n", "ranging.mode", 3},     // not built yet
+        BadCase{"system: lps\nranging:\n  mode: broadcast\n", "ranging.mode", 3},         // not a mode's name
         BadCase{"system: lps\nranging:\n  mod: tdoa\n", "ranging.mod", 3},                // misspelt key
         BadCase{"system: lps\nranging:\n  beacon_cycle_us: 1000\n", "ranging.beacon_cycle_us", 3},  // < 6 slots
         // Issue 18: the key, the attacker.

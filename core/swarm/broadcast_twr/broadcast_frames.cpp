@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: MIT
+#include "core/swarm/broadcast_twr/broadcast_frames.hpp"
+
+#include "core/uwb/device_time.hpp"
+#include "core/uwb/frame.hpp"
+
+namespace landloc::swarm {
+namespace {
+
+void put40(uint8_t* p, uint64_t v) {
+  for (int i = 0; i < 5; ++i) p[i] = static_cast<uint8_t>(v >> (8 * i));
+}
+uint64_t get40(const uint8_t* p) {
+  uint64_t v = 0;
+  for (int i = 0; i < 5; ++i) v |= uint64_t{p[i]} << (8 * i);
+  return v;
+}
+void put16(uint8_t* p, uint16_t v) {
+  p[0] = static_cast<uint8_t>(v);
+  p[1] = static_cast<uint8_t>(v >> 8);
+}
+uint16_t get16(const uint8_t* p) { return static_cast<uint16_t>(p[0] | (p[1] << 8)); }
+
+size_t header(uint8_t* out, uint8_t src, uint8_t dst, uint8_t type) {
+  out[0] = uwb::kControlByte;
+  out[1] = src;
+  out[2] = dst;
+  out[3] = type;
+  return uwb::kHeaderLength;
+}
+
+// The payload of a frame of `type`: nullptr (and *status) when it is not one.
+const uint8_t* payload_of(const uint8_t* data, size_t frame_length, uint8_t type, size_t* payload_length,
+                          BroadcastDecodeStatus* status) {
+  if (data == nullptr) {
+    *status = BroadcastDecodeStatus::NullInput;
+    return nullptr;
+  }
+  if (frame_length < uwb::kMinFrameLength || frame_length > uwb::kMaxFrameLength) {
+    *status = usl_type_of(data, frame_length) == type ? BroadcastDecodeStatus::BadLength : BroadcastDecodeStatus::NotOurs;
+    return nullptr;
+  }
+  if (data[0] != uwb::kControlByte || data[3] != type) {
+    *status = BroadcastDecodeStatus::NotOurs;
+    return nullptr;
+  }
+  *payload_length = frame_length - uwb::kMinFrameLength;
+  *status = BroadcastDecodeStatus::Ok;
+  return data + uwb::kHeaderLength;
+}
+
+}  // namespace
+
+const BroadcastFinalEntry* BroadcastFinal::entry_for(uint8_t ad_id) const {
+  for (uint8_t i = 0; i < entry_count && i < kMaxBroadcastAnchors; ++i) {
+    if (entries[i].ad_id == ad_id) return &entries[i];
+  }
+  return nullptr;
+}
+
+const char* to_string(BroadcastDecodeStatus status) {
+  switch (status) {
+    case BroadcastDecodeStatus::Ok: return "ok";
+    case BroadcastDecodeStatus::NullInput: return "null input";
+    case BroadcastDecodeStatus::NotOurs: return "not a frame of this type";
+    case BroadcastDecodeStatus::BadLength: return "bad length";
+    case BroadcastDecodeStatus::TooManyEntries: return "too many entries";
+  }
+  return "?";
+}
+
+uint8_t usl_type_of(const uint8_t* data, size_t frame_length) {
+  if (data == nullptr || frame_length < uwb::kMinFrameLength || data[0] != uwb::kControlByte) return 0;
+  return data[3];
+}
+
+size_t encode_broadcast_poll(const BroadcastPoll& poll, uint8_t src, uint8_t* out, size_t capacity) {
+  if (out == nullptr || capacity < uwb::kHeaderLength + kBroadcastPollPayload) return 0;
+  size_t n = header(out, src, uwb::kBroadcastId, kBroadcastPollType);
+  out[n++] = poll.seq;
+  return n;
+}
+
+size_t encode_broadcast_response(const BroadcastResponse& r, uint8_t src, uint8_t dst, uint8_t* out, size_t capacity) {
+  if (out == nullptr || capacity < uwb::kHeaderLength + kBroadcastResponsePayload) return 0;
+  const size_t n = header(out, src, dst, kBroadcastResponseType);
+  uint8_t* p = out + n;
+  p[0] = r.seq;
+  for (int k = 0; k < 3; ++k) put16(p + 1 + 2 * k, static_cast<uint16_t>(r.position_mm[k]));
+  p[7] = r.last_seq;
+  put16(p + 8, r.last_range_mm);
+  return n + kBroadcastResponsePayload;
+}
+
+size_t encode_broadcast_final(const BroadcastFinal& f, uint8_t src, uint8_t* out, size_t capacity) {
+  if (out == nullptr || f.entry_count > kMaxBroadcastAnchors) return 0;
+  const size_t length = uwb::kHeaderLength + kBroadcastFinalFixed + size_t{f.entry_count} * kBroadcastFinalEntry;
+  if (capacity < length) return 0;
+  const size_t n = header(out, src, uwb::kBroadcastId, kBroadcastFinalType);
+  uint8_t* p = out + n;
+  p[0] = f.seq;
+  put40(p + 1, uwb::wrap40(f.poll_tx));
+  put40(p + 6, uwb::wrap40(f.final_tx));
+  p[11] = f.entry_count;
+  p += kBroadcastFinalFixed;
+  for (uint8_t i = 0; i < f.entry_count; ++i, p += kBroadcastFinalEntry) {
+    p[0] = f.entries[i].ad_id;
+    put40(p + 1, uwb::wrap40(f.entries[i].resp_rx));
+  }
+  return length;
+}
+
+BroadcastDecodeStatus decode_broadcast_poll(const uint8_t* data, size_t frame_length, uint8_t* src, BroadcastPoll* out) {
+  size_t len = 0;
+  BroadcastDecodeStatus s = BroadcastDecodeStatus::Ok;
+  const uint8_t* p = payload_of(data, frame_length, kBroadcastPollType, &len, &s);
+  if (p == nullptr) return s;
+  if (len != kBroadcastPollPayload || out == nullptr) return BroadcastDecodeStatus::BadLength;
+  if (src != nullptr) *src = data[1];
+  out->seq = p[0];
+  return BroadcastDecodeStatus::Ok;
+}
+
+BroadcastDecodeStatus decode_broadcast_response(const uint8_t* data, size_t frame_length, uint8_t* src, uint8_t* dst,
+                                                BroadcastResponse* out) {
+  size_t len = 0;
+  BroadcastDecodeStatus s = BroadcastDecodeStatus::Ok;
+  const uint8_t* p = payload_of(data, frame_length, kBroadcastResponseType, &len, &s);
+  if (p == nullptr) return s;
+  if (len != kBroadcastResponsePayload || out == nullptr) return BroadcastDecodeStatus::BadLength;
+  if (src != nullptr) *src = data[1];
+  if (dst != nullptr) *dst = data[2];
+  out->seq = p[0];
+  for (int k = 0; k < 3; ++k) out->position_mm[k] = static_cast<int16_t>(get16(p + 1 + 2 * k));
+  out->last_seq = p[7];
+  out->last_range_mm = get16(p + 8);
+  return BroadcastDecodeStatus::Ok;
+}
+
+BroadcastDecodeStatus decode_broadcast_final(const uint8_t* data, size_t frame_length, uint8_t* src, BroadcastFinal* out) {
+  size_t len = 0;
+  BroadcastDecodeStatus s = BroadcastDecodeStatus::Ok;
+  const uint8_t* p = payload_of(data, frame_length, kBroadcastFinalType, &len, &s);
+  if (p == nullptr) return s;
+  if (len < kBroadcastFinalFixed || out == nullptr) return BroadcastDecodeStatus::BadLength;
+  const uint8_t count = p[11];
+  if (count > kMaxBroadcastAnchors) return BroadcastDecodeStatus::TooManyEntries;
+  if (len != kBroadcastFinalFixed + size_t{count} * kBroadcastFinalEntry) return BroadcastDecodeStatus::BadLength;
+  if (src != nullptr) *src = data[1];
+  out->seq = p[0];
+  out->poll_tx = get40(p + 1);
+  out->final_tx = get40(p + 6);
+  out->entry_count = count;
+  const uint8_t* e = p + kBroadcastFinalFixed;
+  for (uint8_t i = 0; i < count; ++i, e += kBroadcastFinalEntry) {
+    out->entries[i].ad_id = e[0];
+    out->entries[i].resp_rx = get40(e + 1);
+  }
+  return BroadcastDecodeStatus::Ok;
+}
+
+}  // namespace landloc::swarm
