@@ -376,6 +376,7 @@ int main(int argc, char** argv) {
   scl->add_option("--repetitions", scale.repetitions, "seeds per cell (1, 2, …)");
   scl->add_option("--circle-s", scale.circle_s, "circle duration, s");
   scl->add_option("--max-mds", scale.max_mission_drones, "largest swarm (rows 4, 8, … up to it)");
+  scl->add_option("--mode", scale.modes, "fly only these ranging modes (repeatable; default: all three)");
   scl->add_option("--jobs", scale.jobs, "missions run in parallel");
   CLI11_PARSE(app, argc, argv);
   if (*scl) return app::scale_command(scale);

@@ -22,7 +22,7 @@ int fail(const std::string& message) {
   return 2;
 }
 
-constexpr sim::RangingMode kModes[] = {sim::RangingMode::TdmaTwr, sim::RangingMode::BroadcastTwr, sim::RangingMode::Tdoa};
+constexpr sim::RangingMode kAllModes[] = {sim::RangingMode::TdmaTwr, sim::RangingMode::BroadcastTwr, sim::RangingMode::Tdoa};
 constexpr int kMds[] = {4, 8, 16, 32, 64, 128};
 constexpr int kAnchors = 4;
 
@@ -41,9 +41,17 @@ int scale_command(const ScaleOptions& o) {
   for (int n : kMds) {
     if (n <= o.max_mission_drones) mds.push_back(n);
   }
+  std::vector<sim::RangingMode> modes;
+  for (sim::RangingMode m : kAllModes) {
+    if (o.modes.empty() || std::find(o.modes.begin(), o.modes.end(), sim::to_string(m)) != o.modes.end()) modes.push_back(m);
+  }
+  for (const std::string& name : o.modes) {
+    sim::RangingMode m{};
+    if (!sim::parse_ranging_mode(name, &m)) return fail("--mode must be tdma-twr, broadcast-twr or tdoa, got '" + name + "'");
+  }
   const size_t reps = static_cast<size_t>(o.repetitions);
   const size_t per_mode = mds.size() * reps;
-  const size_t total = (sizeof kModes / sizeof kModes[0]) * per_mode;
+  const size_t total = modes.size() * per_mode;
   std::vector<std::optional<Cell>> out(total);
   std::vector<std::string> errors(total);
   std::mutex print;
@@ -56,7 +64,7 @@ int scale_command(const ScaleOptions& o) {
     const size_t k = order[i];
     sim::MissionConfig cfg;
     cfg.system = sim::System::AutomaticLanding;
-    cfg.ranging.mode = kModes[k / per_mode];
+    cfg.ranging.mode = modes[k / per_mode];
     cfg.mission_drones = mds[(k % per_mode) / reps];
     cfg.seed = 1 + k % reps;
     cfg.circle_duration_s = o.circle_s;
@@ -82,12 +90,12 @@ int scale_command(const ScaleOptions& o) {
   std::printf("%-9s %4s | %-13s | %11s | %9s | %8s | %8s\n", "mode", "MDs", "l-RMSE (cm)", "meas/s/MD", "fix (Hz)",
               "MD W", "AD W");
   nlohmann::json rows = nlohmann::json::array();
-  for (size_t mi = 0; mi < sizeof kModes / sizeof kModes[0]; ++mi) {
+  for (size_t mi = 0; mi < modes.size(); ++mi) {
     for (size_t ni = 0; ni < mds.size(); ++ni) {
       std::vector<double> l, rate, md_w, ad_w;
       for (size_t r = 0; r < reps; ++r) {
         const size_t k = mi * per_mode + ni * reps + r;
-        if (!out[k]) return fail(std::string(sim::to_string(kModes[mi])) + ": " + errors[k]);
+        if (!out[k]) return fail(std::string(sim::to_string(modes[mi])) + ": " + errors[k]);
         l.push_back(out[k]->metrics.l_rmse_m);
         rate.push_back(out[k]->measurements_per_s_per_md);
         md_w.push_back(out[k]->metrics.md_power_w);
@@ -96,12 +104,12 @@ int scale_command(const ScaleOptions& o) {
       const auto ls = eval::mean_std(l);
       const double per_s = eval::mean_std(rate)->mean;
       // A position fix: one range to each of the M anchors, or M − 1 independent TDoAs.
-      const double per_fix = kModes[mi] == sim::RangingMode::Tdoa ? kAnchors - 1 : kAnchors;
+      const double per_fix = modes[mi] == sim::RangingMode::Tdoa ? kAnchors - 1 : kAnchors;
       const double md_power = eval::mean_std(md_w)->mean;
       const double ad_power = ad_w.empty() ? 0.0 : eval::mean_std(ad_w)->mean;
-      std::printf("%-9s %4d | %5.1f ± %4.1f | %11.1f | %9.2f | %8.3f | %8.3f\n", sim::to_string(kModes[mi]), mds[ni],
+      std::printf("%-9s %4d | %5.1f ± %4.1f | %11.1f | %9.2f | %8.3f | %8.3f\n", sim::to_string(modes[mi]), mds[ni],
                   100 * ls->mean, 100 * ls->std, per_s, per_s / per_fix, md_power, ad_power);
-      rows.push_back({{"mode", sim::to_string(kModes[mi])},
+      rows.push_back({{"mode", sim::to_string(modes[mi])},
                       {"mission_drones", mds[ni]},
                       {"l_rmse_m", ls->mean},
                       {"l_rmse_std_m", ls->std},

@@ -15,6 +15,7 @@ struct ScaleOptions {
   int repetitions = 5;
   double circle_s = 30.0;           // the paper's circle
   int max_mission_drones = 128;     // rows 4, 8, … up to this
+  std::vector<std::string> modes;   // ranging modes to fly (names); empty: all three
   int jobs = 1;
 };
 

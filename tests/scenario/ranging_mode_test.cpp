@@ -95,7 +95,8 @@ TEST_P(RangingModeFaults, MissionsUnderFaultsDoNotDiverge) {
     ASSERT_TRUE(r.error.empty()) << what << ": " << r.error;
     EXPECT_LT(worst_error(r), 0.7) << what;
     EXPECT_LT(l_rmse(r), 0.35) << what;
-    for (const auto& md : r.mds) EXPECT_GT(md.tdoas + md.ranges, 1000u) << what;
+    // tdoa: ≈ 400 TDoAs/s whatever the loss; broadcast-twr: a range needs five frames (0.7⁵ at 30 %).
+    for (const auto& md : r.mds) EXPECT_GT(md.tdoas + md.ranges, 500u) << what;
   }
 }
 
