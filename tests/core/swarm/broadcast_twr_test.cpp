@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <random>
+#include <vector>
 
 #include "core/swarm/broadcast_twr/broadcast_frames.hpp"
 #include "core/swarm/broadcast_twr/broadcast_ranging.hpp"
@@ -87,6 +89,41 @@ TEST(BroadcastTwrFrames, MalformedInputIsRefusedNeverRead) {
   EXPECT_EQ(decode_broadcast_final(buf, n + 2, nullptr, &f), BroadcastDecodeStatus::BadLength);
   ok.entry_count = kMaxBroadcastAnchors + 1;
   EXPECT_EQ(encode_broadcast_final(ok, 12, buf, sizeof buf), 0u);
+}
+
+// Every length and random content: each decoder returns a status, never reads past the frame
+// (the buffer is exactly the frame, so ASan sees an overrun), and what it accepts re-encodes to
+// the same bytes.
+TEST(BroadcastTwrFrames, EveryLengthDecodesOrIsRejectedWithoutOverrun) {
+  std::mt19937 rng(14);
+  for (size_t len = 0; len <= uwb::kMaxFrameLength + 2; ++len) {
+    for (int trial = 0; trial < 200; ++trial) {
+      std::vector<uint8_t> frame(len);
+      for (uint8_t& b : frame) b = static_cast<uint8_t>(rng());
+      if (len >= 4 && trial % 2 == 0) {
+        frame[0] = uwb::kControlByte;
+        frame[3] = static_cast<uint8_t>(kBroadcastPollType + trial % 3);
+      }
+      if (len >= 16 && trial % 4 == 0) frame[4 + 11] = static_cast<uint8_t>((len - 18) / 6);  // a plausible count
+      const uint8_t* data = len ? frame.data() : nullptr;
+      uint8_t src = 0, dst = 0, out[uwb::kMaxFrameLength];
+      BroadcastPoll p;
+      BroadcastResponse r;
+      BroadcastFinal f;
+      if (decode_broadcast_poll(data, len, &src, &p) == BroadcastDecodeStatus::Ok) {
+        ASSERT_EQ(encode_broadcast_poll(p, src, out, sizeof out), len - 2);
+        EXPECT_EQ(std::memcmp(out + 4, data + 4, len - 6), 0);
+      }
+      if (decode_broadcast_response(data, len, &src, &dst, &r) == BroadcastDecodeStatus::Ok) {
+        ASSERT_EQ(encode_broadcast_response(r, src, dst, out, sizeof out), len - 2);
+        EXPECT_EQ(std::memcmp(out + 4, data + 4, len - 6), 0);
+      }
+      if (decode_broadcast_final(data, len, &src, &f) == BroadcastDecodeStatus::Ok) {
+        ASSERT_EQ(encode_broadcast_final(f, src, out, sizeof out), len - 2);
+        EXPECT_EQ(std::memcmp(out + 4, data + 4, len - 6), 0);
+      }
+    }
+  }
 }
 
 // Two crystals, a true ToF, the round's instants in each clock.
