@@ -3,7 +3,7 @@
 # The main job: the paper's experiments in simulation (`landloc reproduce`: 3 systems + the LPS
 # baseline × 4 and 8 mission-drones × 5 repetitions), its table beside the paper's numbers,
 # out/reproduce/results.json and the figures; the fault scenarios against their fault-free twins
-# (out/faults/faults.json); the 20-seed matrix (out/reproduce-20) and the update-rate table
+# (out/faults/faults.json; out/faults-modes/ once per ranging mode); the 20-seed matrix (out/reproduce-20) and the update-rate table
 # (out/rates/rates.json); the ranging modes against the swarm size (out/scale/scale.json and
 # scale.png); then the benches, which write out/bench/results.json.
 #   bash scripts/run.sh [--refresh-tracked]   (the flag also updates the tracked bench/results.json
@@ -25,7 +25,9 @@ build/default/apps/landloc/landloc reproduce --out out/reproduce-20 --repetition
 # What the MDs' update rate costs (why 8 MDs are no worse than 4 here).
 build/default/apps/landloc/landloc rates --out out/rates
 build/default/apps/landloc/landloc faults scenarios/faults --out out/faults --repetitions 5
-# Ranging that scales (issue 14): TDMA DS-TWR vs beacons + TDoA, 4 … 128 MDs.
+# The same fault scenarios in each ranging mode (issue 14, item 8): one row per scenario and mode.
+build/default/apps/landloc/landloc faults scenarios/faults --out out/faults-modes --ranging-mode all --repetitions 2
+# Ranging that scales (issue 14): TDMA DS-TWR vs broadcast DS-TWR vs beacons + TDoA, 4 … 128 MDs.
 build/default/apps/landloc/landloc scale --out out/scale
 /usr/bin/python3 tools/plot_scale.py out/scale/scale.json out/scale/scale.png
 # The benches write out/bench/results.json (started from the tracked copy, so keys no bench here
