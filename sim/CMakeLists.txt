@@ -19,6 +19,7 @@ add_library(landloc_sim STATIC
   uwb/tdma_poller.cpp
   drone.cpp
   mission.cpp
+  self_surveying.cpp
   ranging_mode.cpp
   tdoa_ranging.cpp
   scenario.cpp

@@ -11,6 +11,7 @@
 #include "core/swarm/tdma_schedule.hpp"
 #include "sim/mission_security.hpp"
 #include "sim/paper_layout.hpp"
+#include "sim/self_surveying.hpp"
 #include "sim/tdoa_ranging.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
 
@@ -37,6 +38,7 @@ const char* to_string(System s) {
     case System::AutomaticLanding: return "automatic-landing";
     case System::SelfLocalizing: return "self-localizing";
     case System::Lps: return "lps";
+    case System::SelfSurveying: return "self-surveying";
   }
   return "?";
 }
@@ -140,6 +142,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
   double t_serve = 0.5;
   std::vector<std::unique_ptr<swarm::AslRole>> asl;
   bool asl_failed = false;
+  std::unique_ptr<BeaconSurveyRun> survey_run;  // self-surveying: the ADs' beacon survey (sim/self_surveying.hpp)
   const auto fly_to_target_and_land = [&](int i, double t0) {
     Drone& d = *ad_drones[i];
     const Eigen::Vector3d from = d.estimated_position();
@@ -153,6 +156,9 @@ MissionResult run_mission(const MissionConfig& cfg) {
     for (auto& d : ad_drones) d->commander().takeoff(0.5, cfg.ad_cruise_height_m, 1.5);
     q.run_until(from_seconds(2.5));
     for (int i = 0; i < m; ++i) t_serve = std::max(t_serve, fly_to_target_and_land(i, 2.5));
+  } else if (cfg.system == System::SelfSurveying) {
+    t_serve = self_surveying_deploy(cfg, q, anchors, ad_drones, out, fly_to_target_and_land, survey_run);
+    if (t_serve < 0.0) return out;
   } else if (cfg.system == System::SelfLocalizing) {
     for (auto& d : ad_drones) d->commander().takeoff(0.5, cfg.ad_cruise_height_m, 1.5);
     q.run_until(from_seconds(2.5));
@@ -232,6 +238,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     }
   }
   q.run_until(from_seconds(t_serve));
+  if (survey_run && !self_surveying_survey(cfg, q, anchors, ad_drones, out, *survey_run)) return out;
 
   // --- The ADs serve the MDs (paper §IV): AD0 leads, AD_i follows i·slot later ---
   // Only live ADs serve; after a succession they are AD_L … AD_{M−1}, indexed from the leader.
@@ -244,7 +251,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     if (!lps) {
       const Drone& d = *ad_drones[i];
       out.ads[i].landed = d.body().state().position_m;
-      out.ads[i].announced = cfg.system == System::IdealLanding ? out.ads[i].target : d.estimated_position();
+      if (!out.survey_ran) out.ads[i].announced = cfg.system == System::IdealLanding ? out.ads[i].target : d.estimated_position();
       ad_drones[i]->park();  // landed, its position announced: only its radio matters from here
     }
     if (tdoa) {

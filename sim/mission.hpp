@@ -21,7 +21,8 @@
 
 namespace landloc::sim {
 
-enum class System : uint8_t { IdealLanding, AutomaticLanding, SelfLocalizing, Lps };
+// SelfSurveying (issue 15): self-localizing with the fast ASL and the landed survey (sim/self_surveying.hpp).
+enum class System : uint8_t { IdealLanding, AutomaticLanding, SelfLocalizing, Lps, SelfSurveying };
 const char* to_string(System s);
 
 // What goes wrong in the field (issue 7). The defaults are the fault-free mission.
@@ -88,6 +89,7 @@ struct MissionConfig {
   double circle_duration_s = 30.0;
   uint32_t slot_us = 3000;               // paper §IV
   uint16_t asl_measurements_per_pair = 100;  // n_meas, paper §IV-C
+  double survey_duration_s = 2.0;  // self-surveying: how long the landed ADs range among themselves
   bool record_md_sensors = false;  // keep each MD's sensor streams (for --usd-logs)
   // Every drone's estimator switches motion model on a supervisor-like flying detector, as the
   // stock Crazyflie (DroneConfig::stock_flying_switch).
@@ -127,6 +129,7 @@ struct MissionResult {
   double serving_from_s = 0.0;  // when the ADs started serving the MDs
   int asl_leader = 0;  // index of the AD that led the self-localization (succession after a fault)
   bool asl_ran = false;
+  bool survey_ran = false;  // self-surveying: the landed survey set the announced positions
   swarm::AslTimings asl{};
   double sim_seconds = 0.0;
   SecurityOutcome security{};

@@ -129,7 +129,8 @@ class Reader {
 }  // namespace
 
 bool parse_system(const std::string& name, System* out) {
-  for (System s : {System::IdealLanding, System::AutomaticLanding, System::SelfLocalizing, System::Lps}) {
+  for (System s : {System::IdealLanding, System::AutomaticLanding, System::SelfLocalizing, System::Lps,
+                    System::SelfSurveying}) {
     if (name == to_string(s)) {
       *out = s;
       return true;
@@ -166,9 +167,9 @@ ScenarioResult parse_scenario_document(const YAML::Node& root, const ScenarioLoc
                       "ranging", "security"});
   const YAML::Node sys = root["system"];
   if (!sys) {
-    in.fail(root, "system", "missing (ideal-landing, automatic-landing, self-localizing or lps)");
+    in.fail(root, "system", "missing (ideal-landing, automatic-landing, self-localizing, self-surveying or lps)");
   } else if (!sys.IsScalar() || !parse_system(sys.Scalar(), &c.system)) {
-    in.fail(sys, "system", "must be ideal-landing, automatic-landing, self-localizing or lps, got '" +
+    in.fail(sys, "system", "must be ideal-landing, automatic-landing, self-localizing, self-surveying or lps, got '" +
                                (sys.IsScalar() ? sys.Scalar() : std::string("a non-scalar")) + "'");
   }
   in.integer(root, "", "mission_drones", 1, swarm::kMaxMissionDrones, &c.mission_drones);

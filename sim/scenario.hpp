@@ -2,7 +2,7 @@
 // A scenario file (YAML) → a MissionConfig. Strict: an unknown key, a wrong type or an impossible
 // value is an error naming the key, its line, and what was expected; nothing is guessed.
 //
-//   system: automatic-landing      # ideal-landing | automatic-landing | self-localizing | lps
+//   system: automatic-landing      # ideal-landing | automatic-landing | self-localizing | lps | self-surveying
 //   mission_drones: 4              # 1..128
 //   seed: 1
 //   circle:   {radius_m: 1.5, height_m: 0.8, mean_speed_mps: 0.95, duration_s: 30}

@@ -82,7 +82,8 @@ std::optional<RunMetrics> measure(const sim::MissionResult& r, std::string* erro
   if (frame) m.anchor_frame_error_m = *frame;
   const auto period = eval::round_period_s(r.mds[0].ranges_from_ad0_s);
   m.round_period_s = period ? *period : 0.0;
-  if (r.system == sim::System::AutomaticLanding || r.system == sim::System::SelfLocalizing) {
+  if (r.system == sim::System::AutomaticLanding || r.system == sim::System::SelfLocalizing ||
+      r.system == sim::System::SelfSurveying) {
     std::vector<eval::AnchorLanding> a;
     for (const auto& ad : r.ads) {
       if (!ad.failed) a.push_back({ad.landed, ad.announced});  // a dead AD announces nothing

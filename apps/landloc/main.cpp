@@ -9,6 +9,7 @@
 //   landloc scale --out OUT                  ranging modes × 4 … 128 MDs (issue 14): scale.json
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <map>
 #include <cmath>
@@ -194,11 +195,19 @@ const char* paper_cell(sim::System s, int n) {
 }
 
 int reproduce_command(const std::string& out_dir, int repetitions, double circle_s, int jobs, bool figures,
-                      bool stock_flying_switch) {
+                      bool stock_flying_switch, const std::vector<std::string>& only_systems) {
   if (repetitions < 1 || repetitions > 100) return fail("--repetitions must be within 1..100");
   if (circle_s < 5 || circle_s > 600) return fail("--circle-s must be within 5..600");
+  // Self-surveying (issue 15) last: the paper's four systems' rows stay as they were.
   const sim::System systems[] = {sim::System::IdealLanding, sim::System::AutomaticLanding, sim::System::SelfLocalizing,
-                                 sim::System::Lps};
+                                 sim::System::Lps, sim::System::SelfSurveying};
+  for (const auto& name : only_systems) {
+    sim::System s;
+    if (!sim::parse_system(name, &s)) return fail("--systems: unknown system '" + name + "'");
+  }
+  const auto selected = [&](sim::System s) {
+    return only_systems.empty() || std::find(only_systems.begin(), only_systems.end(), sim::to_string(s)) != only_systems.end();
+  };
   const int counts[] = {4, 8};
   struct Job {
     sim::System system;
@@ -207,6 +216,7 @@ int reproduce_command(const std::string& out_dir, int repetitions, double circle
   };
   std::vector<Job> work;
   for (auto s : systems) {
+    if (!selected(s)) continue;
     for (int n : counts) {
       for (int r = 0; r < repetitions; ++r) work.push_back({s, n, r});
     }
@@ -247,6 +257,7 @@ int reproduce_command(const std::string& out_dir, int repetitions, double circle
   size_t k = 0;
   int failures = 0;
   for (auto s : systems) {
+    if (!selected(s)) continue;
     for (int n : counts) {
       std::vector<app::RunMetrics> runs;
       for (int r = 0; r < repetitions; ++r, ++k) {
@@ -309,12 +320,15 @@ int main(int argc, char** argv) {
   int repetitions = 5, jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   double circle_s = 30.0;
   bool no_figures = false;
-  auto* rep = app.add_subcommand("reproduce", "the paper's matrix: 3 systems + LPS, 4 and 8 MDs, repetitions");
+  auto* rep = app.add_subcommand("reproduce", "the paper's matrix: 3 systems + LPS (+ self-surveying), 4 and 8 MDs, repetitions");
   rep->add_option("--out", out, "output directory")->required();
   rep->add_option("--repetitions", repetitions, "repetitions per cell (paper: 5)");
   rep->add_option("--circle-s", circle_s, "circle duration, s (paper: 30)");
   rep->add_option("--jobs", jobs, "missions run in parallel");
   rep->add_flag("--no-figures", no_figures, "skip the matplotlib figures");
+  std::vector<std::string> only_systems;
+  rep->add_option("--systems", only_systems, "run only these systems (default: all, the paper's four and self-surveying)")
+      ->delimiter(',');
   bool flying_switch = false;
   rep->add_flag("--stock-flying-switch", flying_switch,
                 "every drone's EKF switches motion model on a supervisor-like flying detector, as the stock Crazyflie");
@@ -385,5 +399,5 @@ int main(int argc, char** argv) {
   if (*rc) return app::rates_command(rates);
   if (*run) return run_command(scenario, out, usd_logs);
   if (*replay) return replay_command(log_path, anchors_path, tag_offset, init_from_truth, features, out, !no_figures);
-  return reproduce_command(out, repetitions, circle_s, jobs, !no_figures, flying_switch);
+  return reproduce_command(out, repetitions, circle_s, jobs, !no_figures, flying_switch, only_systems);
 }

@@ -115,6 +115,7 @@ void BeaconAnchorRole::on_frame(uwb::Radio& radio, const uwb::RadioEvent& event)
     ++counters_.frames_ignored;
     return;
   }
+  if (observer_ != nullptr) observer_->on_beacon_heard(src, beacon);
   BeaconRange range;
   if (ranger_.on_beacon(src, beacon, event.timestamp_ticks, &range) && observer_ != nullptr) {
     observer_->on_beacon_range(range);
@@ -197,6 +198,7 @@ uwb::TimeoutUs BeaconAnchorRole::act(uwb::Radio& radio) {
     rx_on_ = false;  // a refused TX has turned the receiver off
     return timeout_until(uwb::add40(planned_ticks_, -lead), now);
   }
+  if (observer_ != nullptr) observer_->on_beacon_heard(id(), beacon);
   ++seq_;
   tx_programmed_ = true;
   rx_on_ = false;

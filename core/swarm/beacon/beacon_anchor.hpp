@@ -23,6 +23,13 @@ namespace landloc::swarm {
 class BeaconRangeObserver {
  public:
   virtual void on_beacon_range(const BeaconRange& range) = 0;
+  // Every beacon heard from another AD of the schedule, as decoded, and each of our own as the
+  // radio accepted it (src_id our id): what a listener of all pairs needs
+  // (beacon_pair_ranger.hpp). Default: nothing.
+  virtual void on_beacon_heard(uint8_t src_id, const Beacon& beacon) {
+    (void)src_id;
+    (void)beacon;
+  }
 
  protected:
   ~BeaconRangeObserver() = default;

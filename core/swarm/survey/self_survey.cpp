@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+#include "core/swarm/survey/self_survey.hpp"
+
+namespace landloc::swarm {
+namespace {
+
+BeaconPairRangerConfig ranger_config(const SelfSurveyConfig& c) {
+  BeaconPairRangerConfig r;
+  r.first_ad_id = c.first_ad_id;
+  r.anchors = c.anchors;
+  // An exchange spans about two cycles; a lost beacon adds one. Below 2^32 ticks (67 ms).
+  r.max_interval_ticks = 0xFFFFFFFFu;
+  return r;
+}
+
+est::PairAccumulatorConfig accumulator_config(const SelfSurveyConfig& c) {
+  est::PairAccumulatorConfig p = c.pairs;
+  p.anchors = c.anchors;
+  return p;
+}
+
+}  // namespace
+
+const char* to_string(SurveyStatus status) {
+  switch (status) {
+    case SurveyStatus::Ok: return "ok";
+    case SurveyStatus::TooFewPairs: return "too few pairs";
+    case SurveyStatus::NoAlignment: return "no alignment";
+  }
+  return "?";
+}
+
+SelfSurvey::SelfSurvey(const SelfSurveyConfig& config)
+    : config_(config), ranger_(ranger_config(config)), pairs_(accumulator_config(config)) {}
+
+void SelfSurvey::on_beacon_heard(uint8_t src_id, const Beacon& beacon) {
+  const int i = static_cast<int>(src_id) - config_.first_ad_id;
+  if (i >= 0 && i < config_.anchors && i < kMaxBeaconAnchors) {
+    heard_[i] = true;
+    position_from_mm(beacon.position_mm, announced_m[i]);
+  }
+  PairRange r[kMaxBeaconAnchors];
+  const int n = ranger_.on_beacon(src_id, beacon, r);
+  for (int k = 0; k < n; ++k) pairs_.add(r[k].initiator_index, r[k].responder_index, r[k].distance_m);
+}
+
+void SelfSurvey::restart() {
+  pairs_.clear();
+  ranger_ = BeaconPairRanger(ranger_config(config_));  // no exchange spans the two geometries
+  for (bool& h : heard_) h = false;
+}
+
+bool SelfSurvey::shape(const float reference_xy_m[][2], est::AnchorSurvey& out) {
+  const int m = config_.anchors;
+  pairs_.to_survey(survey_);
+  est::MdsCoordinates reference(m, 3);
+  for (int i = 0; i < m; ++i) reference.row(i) << reference_xy_m[i][0], reference_xy_m[i][1], 0.0f;
+  est::ShapeRefinementConfig rc = config_.refinement;
+  rc.dims = 2;  // hovering at one height, or landed on the floor
+  out = est::survey_anchors(survey_, reference, rc, refiner_);
+  return out.shape.status == est::ShapeStatus::Ok;
+}
+
+SurveyStatus SelfSurvey::solve_takeoff(const float layout_xy_m[][2], SurveySolution& out) {
+  out = SurveySolution{};
+  est::AnchorSurvey s;
+  if (!shape(layout_xy_m, s)) return out.status = SurveyStatus::TooFewPairs;
+  for (int i = 0; i < config_.anchors; ++i) {
+    out.solved[i] = s.shape.surveyed[i];
+    out.position_m[i][0] = s.shape.coordinates(i, 0);
+    out.position_m[i][1] = s.shape.coordinates(i, 1);
+    out.position_m[i][2] = 0.0f;
+  }
+  out.used_pairs = s.shape.used_pairs;
+  out.rejected_pairs = s.shape.rejected_pairs;
+  out.version = ++version_;
+  return out.status = SurveyStatus::Ok;
+}
+
+SurveySolution SelfSurvey::solve_landed(const float commanded_xy_m[][2], const float* estimate_std_m) {
+  SurveySolution out;
+  est::AnchorSurvey s;
+  if (!shape(commanded_xy_m, s)) {
+    out.status = SurveyStatus::TooFewPairs;
+    return out;
+  }
+  const int m = config_.anchors;
+  est::AlignmentPoint points[est::kMaxMdsAnchors];
+  for (int i = 0; i < m; ++i) {
+    const float sd = estimate_std_m != nullptr && estimate_std_m[i] > 0.0f ? estimate_std_m[i] : config_.estimate_std_m;
+    const float v = sd * sd;
+    points[i].present = s.shape.surveyed[i] && heard_[i];
+    points[i].source = s.shape.coordinates.row(i).transpose();
+    points[i].target = Eigen::Vector3f(announced_m[i][0], announced_m[i][1], announced_m[i][2]);
+    points[i].covariance = s.shape.covariance[i] + Eigen::Vector3f(v, v, v).asDiagonal().toDenseMatrix();
+  }
+  est::ProcrustesConfig pc;
+  pc.dims = 2;
+  pc.max_rejected = m > 3 ? m - 3 : 0;  // keep at least three estimates to define the frame
+  const est::ProcrustesResult a = est::weighted_procrustes(points, m, pc);
+  if (a.status != est::ProcrustesStatus::Ok) {
+    out.status = SurveyStatus::NoAlignment;
+    return out;
+  }
+  for (int i = 0; i < m; ++i) {
+    out.solved[i] = s.shape.surveyed[i];
+    out.estimate_rejected[i] = a.rejected[i];
+    const Eigen::Vector3f p = a.apply(s.shape.coordinates.row(i).transpose());
+    for (int k = 0; k < 3; ++k) out.position_m[i][k] = p[k];
+  }
+  out.used_pairs = s.shape.used_pairs;
+  out.rejected_pairs = s.shape.rejected_pairs;
+  out.alignment_rms_m = a.rms_residual_m;
+  out.version = ++version_;
+  out.status = SurveyStatus::Ok;
+  solution_ = out;
+  return out;
+}
+
+}  // namespace landloc::swarm

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+// What every anchor-drone of the self-surveying system runs (issue 15, items 1, 2, 5): it listens
+// to the beacons of all ADs (its own included), takes every pair's DS-TWR from them
+// (BeaconPairRanger: all pairs in one round, the RX times piggybacked), averages each pair
+// (PairAccumulator) and solves for the ADs' positions itself — no reports, no coordinate
+// message: every AD hears the same beacons and solves the same problem.
+//  - solve_takeoff(): the fast ASL while hovering over the take-off points: the averaged shape
+//    (MDS + robust refinement, anchor_survey.hpp) aligned onto the whole nominal take-off layout
+//    (least squares over all ADs, reflection resolved by it), so no single AD's placement error
+//    fixes the frame.
+//  - solve_landed(): the survey after landing (static geometry, long averages): the refined shape,
+//    its reflection resolved by the commanded landing layout, aligned by weighted Procrustes onto
+//    every AD's own landed estimate as its beacon announces it (weighted_procrustes.hpp: an AD
+//    whose estimate disagrees is gated out). Each solve bumps the solution's version.
+// Storage: ≈ 12 kB pair ranger + 3 kB averages + ≈ 19 kB refiner; static on the MCU, no heap.
+#pragma once
+
+#include <cstdint>
+
+#include "core/estimation/mds/anchor_survey.hpp"
+#include "core/estimation/mds/pair_accumulator.hpp"
+#include "core/estimation/mds/weighted_procrustes.hpp"
+#include "core/swarm/beacon/beacon_anchor.hpp"
+#include "core/swarm/beacon/beacon_pair_ranger.hpp"
+
+namespace landloc::swarm {
+
+struct SelfSurveyConfig {
+  uint8_t first_ad_id = 0;
+  uint8_t anchors = 4;
+  est::PairAccumulatorConfig pairs{};
+  est::ShapeRefinementConfig refinement{};
+  // 1σ per horizontal axis of an AD's landed estimate (its flow + IMU dead reckoning from the
+  // take-off frame; the landing error of the self-localizing system, README: ≈ 0.2 m). The
+  // beacon carries no covariance, so every AD gets this one: equal weights, and the gate of
+  // weighted_procrustes rejects an AD whose estimate is far off the others' fit.
+  float estimate_std_m = 0.15f;
+  // 1σ of a position an earlier survey gave (the take-off solution, kAslResetStdM): an AD that
+  // has not flown since is weighted by this one (solve_landed's estimate_std_m).
+  float takeoff_std_m = 0.05f;       // of the take-off solution (kAslResetStdM)
+};
+
+enum class SurveyStatus : uint8_t {
+  Ok = 0,
+  TooFewPairs,   // fewer than anchors − 1 … : the shape is not fixed (ShapeStatus not Ok)
+  NoAlignment,   // the alignment to the estimates failed (too few estimates heard)
+};
+const char* to_string(SurveyStatus status);
+
+struct SurveySolution {
+  SurveyStatus status = SurveyStatus::TooFewPairs;
+  uint16_t version = 0;                     // bumped by every solve that succeeds
+  float position_m[kMaxBeaconAnchors][3] = {};
+  bool solved[kMaxBeaconAnchors] = {};      // false: left out (too few pairs: a dead AD) or rejected
+  bool estimate_rejected[kMaxBeaconAnchors] = {};  // its own estimate was gated out of the alignment
+  int used_pairs = 0;
+  int rejected_pairs = 0;
+  float alignment_rms_m = 0.0f;
+};
+
+class SelfSurvey final : public BeaconRangeObserver {
+ public:
+  explicit SelfSurvey(const SelfSurveyConfig& config);
+  void on_beacon_range(const BeaconRange& range) override { (void)range; }  // pairs come from the beacons
+  void on_beacon_heard(uint8_t src_id, const Beacon& beacon) override;
+  // Start a new average (the ranges so far belong to another geometry, e.g. the hover).
+  void restart();
+  uint32_t min_pair_count() const { return pairs_.min_count(); }
+  const est::PairAccumulator& pairs() const { return pairs_; }
+  const BeaconPairRanger& ranger() const { return ranger_; }
+  // The fast ASL: positions (x, y; z 0) in the take-off layout's frame.
+  SurveyStatus solve_takeoff(const float layout_xy_m[][2], SurveySolution& out);
+  // The landed survey: `commanded_xy_m` where each AD was sent (for the reflection);
+  // `estimate_std_m` per AD the 1σ of the position its beacon announces (nullptr: the config's
+  // estimate_std_m for all) — an AD that still stands where an earlier survey put it is known to
+  // a few cm, one that has just flown there by dead reckoning to ≈ 0.15 m.
+  SurveySolution solve_landed(const float commanded_xy_m[][2], const float* estimate_std_m = nullptr);
+  const SurveySolution& solution() const { return solution_; }
+
+ private:
+  bool shape(const float reference_xy_m[][2], est::AnchorSurvey& out);
+  SelfSurveyConfig config_;
+  BeaconPairRanger ranger_;
+  est::PairAccumulator pairs_;
+  est::ShapeRefiner refiner_;
+  est::PairSurvey survey_;
+  bool heard_[kMaxBeaconAnchors] = {};
+  float announced_m[kMaxBeaconAnchors][3] = {};  // each AD's own estimate, from its beacons
+  SurveySolution solution_{};
+  uint16_t version_ = 0;
+};
+
+}  // namespace landloc::swarm

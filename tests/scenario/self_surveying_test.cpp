@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// The self-surveying system (issue 15) flies a short mission: the fast ASL on the ground, the
+// leapfrog deployment and the landed survey (sim/self_surveying.hpp), then the MDs' circle.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "apps/landloc/experiment.hpp"
+#include "sim/mission.hpp"
+#include "sim/scenario.hpp"
+
+namespace landloc {
+namespace {
+
+TEST(SelfSurveyingMission, FastAslSurveyedFrameAndTheMdsLocalize) {
+  for (uint64_t seed : {1u, 2u}) {
+    sim::MissionConfig c;
+    c.system = sim::System::SelfSurveying;
+    c.mission_drones = 4;
+    c.seed = seed;
+    c.circle_duration_s = 12.0;
+    const sim::MissionResult r = sim::run_mission(c);
+    ASSERT_TRUE(r.error.empty()) << r.error;
+    EXPECT_TRUE(r.asl_ran);
+    EXPECT_TRUE(r.survey_ran);
+    std::string error;
+    const auto m = app::measure(r, &error);
+    ASSERT_TRUE(m) << error;
+    ASSERT_TRUE(m->asl_latency_s && m->anchor_frame_error_m && m->landing_error_m);
+    EXPECT_GT(*m->asl_latency_s, 0.05) << seed;  // 100 ranges per pair need ≥ 50 cycles of 2 ms
+    EXPECT_LE(*m->asl_latency_s, 0.25) << seed;
+    // Self-localizing on these seeds: frame 15–25 cm, l-RMSE ≈ 20 cm (README).
+    EXPECT_LT(*m->anchor_frame_error_m, 0.12) << seed;
+    EXPECT_LT(m->l_rmse_m, 0.16) << seed;
+  }
+}
+
+TEST(SelfSurveyingMission, AnAdDeadAfterLandingLeavesTheOthersServing) {
+  sim::MissionConfig c;
+  c.system = sim::System::SelfSurveying;
+  c.mission_drones = 2;
+  c.seed = 3;
+  c.circle_duration_s = 12.0;
+  c.faults.ad_failure_index = 2;
+  c.faults.ad_failure_after_s = 1.0;
+  const sim::MissionResult r = sim::run_mission(c);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  std::string error;
+  const auto m = app::measure(r, &error);
+  ASSERT_TRUE(m) << error;
+  EXPECT_LT(m->l_rmse_m, 0.3);
+}
+
+TEST(SelfSurveyingMission, ScenarioNamesTheSystem) {
+  sim::System s;
+  ASSERT_TRUE(sim::parse_system("self-surveying", &s));
+  EXPECT_EQ(s, sim::System::SelfSurveying);
+  EXPECT_STREQ(sim::to_string(s), "self-surveying");
+}
+
+}  // namespace
+}  // namespace landloc
