@@ -35,6 +35,23 @@ TEST(SelfSurveyingMission, FastAslSurveyedFrameAndTheMdsLocalize) {
   }
 }
 
+TEST(SelfSurveyingMission, FastAslAndSurveyCompleteWithTenPercentPacketLoss) {
+  sim::MissionConfig c;
+  c.system = sim::System::SelfSurveying;
+  c.mission_drones = 2;
+  c.seed = 4;
+  c.circle_duration_s = 12.0;
+  c.channel.packet_loss = 0.10;  // every reception, beacons and the MDs' ranging alike
+  const sim::MissionResult r = sim::run_mission(c);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  std::string error;
+  const auto m = app::measure(r, &error);
+  ASSERT_TRUE(m) << error;
+  ASSERT_TRUE(m->asl_latency_s && m->anchor_frame_error_m);
+  EXPECT_LE(*m->asl_latency_s, 0.25);     // measured 0.179 s (0.115 s without the loss)
+  EXPECT_LT(*m->anchor_frame_error_m, 0.15);  // measured 0.098 m
+}
+
 TEST(SelfSurveyingMission, AnAdDeadAfterLandingLeavesTheOthersServing) {
   sim::MissionConfig c;
   c.system = sim::System::SelfSurveying;
