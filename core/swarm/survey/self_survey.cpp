@@ -63,7 +63,7 @@ bool SelfSurvey::shape(const float reference_xy_m[][2], est::AnchorSurvey& out) 
 
 SurveyStatus SelfSurvey::solve_takeoff(const float layout_xy_m[][2], SurveySolution& out) {
   out = SurveySolution{};
-  est::AnchorSurvey s;
+  est::AnchorSurvey& s = shape_;
   if (!shape(layout_xy_m, s)) return out.status = SurveyStatus::TooFewPairs;
   for (int i = 0; i < config_.anchors; ++i) {
     out.solved[i] = s.shape.surveyed[i];
@@ -79,13 +79,13 @@ SurveyStatus SelfSurvey::solve_takeoff(const float layout_xy_m[][2], SurveySolut
 
 SurveySolution SelfSurvey::solve_landed(const float commanded_xy_m[][2], const float* estimate_std_m) {
   SurveySolution out;
-  est::AnchorSurvey s;
+  est::AnchorSurvey& s = shape_;
   if (!shape(commanded_xy_m, s)) {
     out.status = SurveyStatus::TooFewPairs;
     return out;
   }
   const int m = config_.anchors;
-  est::AlignmentPoint points[est::kMaxMdsAnchors];
+  est::AlignmentPoint* points = points_;
   for (int i = 0; i < m; ++i) {
     const float sd = estimate_std_m != nullptr && estimate_std_m[i] > 0.0f ? estimate_std_m[i] : config_.estimate_std_m;
     const float v = sd * sd;

@@ -12,7 +12,9 @@
 //    its reflection resolved by the commanded landing layout, aligned by weighted Procrustes onto
 //    every AD's own landed estimate as its beacon announces it (weighted_procrustes.hpp: an AD
 //    whose estimate disagrees is gated out). Each solve bumps the solution's version.
-// Storage: ≈ 12 kB pair ranger + 3 kB averages + ≈ 19 kB refiner; static on the MCU, no heap.
+// Storage: ≈ 12 kB pair ranger + 3 kB averages + ≈ 19 kB refiner + 4 kB solve; give the
+// instance static storage on the MCU; no heap. (survey_anchors' classical MDS still keeps its
+// workspace on the stack: the port does not run the survey yet.)
 #pragma once
 
 #include <cstdint>
@@ -84,6 +86,10 @@ class SelfSurvey final : public BeaconRangeObserver {
   est::PairAccumulator pairs_;
   est::ShapeRefiner refiner_;
   est::PairSurvey survey_;
+  // The solve's large temporaries live here, not on the caller's stack (the Loco deck task's
+  // 1.8 kB, ports/crazyflie): the shape with its covariances, the alignment's points.
+  est::AnchorSurvey shape_;
+  est::AlignmentPoint points_[est::kMaxMdsAnchors];
   bool heard_[kMaxBeaconAnchors] = {};
   float announced_m[kMaxBeaconAnchors][3] = {};  // each AD's own estimate, from its beacons
   SurveySolution solution_{};
