@@ -3,8 +3,9 @@
 // to the beacons of all ADs (its own included), takes every pair's DS-TWR from them
 // (BeaconPairRanger: all pairs in one round, the RX times piggybacked), averages each pair
 // (PairAccumulator) and solves for the ADs' positions itself — no reports, no coordinate
-// message: every AD hears the same beacons and solves the same problem.
-//  - solve_takeoff(): the fast ASL while hovering over the take-off points: the averaged shape
+// message: every AD hears (nearly: losses differ) the same beacons and solves the same problem.
+//  - solve_takeoff(): the fast ASL at the take-off points (the mission runs it on the ground,
+//    before take-off: static geometry, no in-flight ranging error): the averaged shape
 //    (MDS + robust refinement, anchor_survey.hpp) aligned onto the whole nominal take-off layout
 //    (least squares over all ADs, reflection resolved by it), so no single AD's placement error
 //    fixes the frame.
@@ -70,7 +71,7 @@ class SelfSurvey final : public BeaconRangeObserver {
   uint32_t min_pair_count() const { return pairs_.min_count(); }
   const est::PairAccumulator& pairs() const { return pairs_; }
   const BeaconPairRanger& ranger() const { return ranger_; }
-  // The fast ASL: positions (x, y; z 0) in the take-off layout's frame.
+  // The fast ASL: every AD's position (x, y; z 0) in the take-off layout's frame.
   SurveyStatus solve_takeoff(const float layout_xy_m[][2], SurveySolution& out);
   // The landed survey: `commanded_xy_m` where each AD was sent (for the reflection);
   // `estimate_std_m` per AD the 1σ of the position its beacon announces (nullptr: the config's
