@@ -229,7 +229,9 @@ struct log_s {
   char* name;
   void* address;
 };
+#define LOG_UINT8 1
 #define LOG_UINT32 3
+#define LOG_FLOAT 7
 #define LOG_GROUP_START(NAME) \
   static struct log_s landloc_ci_logs_##NAME[] __attribute__((used)) = {{.type = 0x81, .name = #NAME},
 #define LOG_ADD(TYPE, NAME, ADDRESS) {.type = (TYPE), .name = #NAME, .address = (void*)(ADDRESS)},
@@ -304,6 +306,10 @@ void estimatorOutOfTree(state_t* state, const stabilizerStep_t stabilizerStep);
 int crtpCommanderHighLevelTakeoff(const float absoluteHeight_m, const float duration_s);
 int crtpCommanderHighLevelLand(const float absoluteHeight_m, const float duration_s);
 int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, const float yaw, const float duration_s, const bool relative);
+/* The self-localizing AD's hand-over into the ASL frame: the planner is disabled, told the state
+ * in the new frame, and the next go-to plans from there (crtp_commander_high_level.c go_to). */
+int crtpCommanderHighLevelDisable();
+void crtpCommanderHighLevelTellState(const state_t* state);
 
 /* src/modules/interface/app.h: the port DEFINES appInit (app.h: "Implementation can be overwritten") */
 void appInit();

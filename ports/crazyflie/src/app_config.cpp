@@ -47,6 +47,8 @@ int config_refusals(const landloc_params_t& p, const char* out[kMaxRefusals]) {
   say(p.slotUs < kMinSlotUs, "LANDLOC: slotUs below 2500 us (one DS-TWR exchange): 2500");
   say(!(p.stdDev > 0.0f), "LANDLOC: stdDev not > 0: 0.10 m");
   say(!(p.height > 0.1f) || !(p.flyTime > 1.0f), "LANDLOC: height <= 0.1 m or flyTime <= 1 s: raised to 0.1 m / 1 s");
+  say(p.aslMeas == 0, "LANDLOC: aslMeas 0 (ranges per AD pair): 100");
+  say(p.system > 2, "LANDLOC: system is neither 0 (ideal), 1 (automatic) nor 2 (self-localizing): an AD's fly runs 1");
   return n;
 }
 
@@ -60,6 +62,18 @@ void publish_security_log(const LocoAlgorithm& algo, landloc_sec_log_t* log) {
   log->missingTag = a.rejected[static_cast<int>(uwb::AuthReject::MissingTag)];
   log->truncated = a.rejected[static_cast<int>(uwb::AuthReject::Truncated)];
   log->unknownSender = a.rejected[static_cast<int>(uwb::AuthReject::UnknownSender)];
+}
+
+swarm::AslTakeoffLayout takeoff_layout_from(const landloc_params_t& p) {
+  swarm::AslTakeoffLayout l;
+  const uint8_t m = p.anchors < 3 ? p.anchors : 3;  // the parameters give AD0..AD2
+  l.anchors = m;
+  const float xy[3][2] = {{p.tko0x, p.tko0y}, {p.tko1x, p.tko1y}, {p.tko2x, p.tko2y}};
+  for (uint8_t i = 0; i < m; ++i) {
+    l.xy_m[i][0] = xy[i][0];
+    l.xy_m[i][1] = xy[i][1];
+  }
+  return l;
 }
 
 FlightPlan flight_plan_from(const landloc_params_t& p) {

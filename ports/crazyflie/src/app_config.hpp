@@ -4,8 +4,10 @@
 #pragma once
 
 #include "c/landloc_params.h"
+#include "estimator_link.hpp"
 #include "flight_sequence.hpp"
 #include "loco_algorithm.hpp"
+#include "role_supervisor.hpp"
 
 namespace landloc::cf {
 
@@ -16,7 +18,7 @@ AppConfig app_config_from(const landloc_params_t& p);
 // What app_config_from / flight_plan_from replaced, one line each (at most kMaxRefusals), so
 // the drone says it on the console when its stack is (re)built instead of flying a silently
 // different configuration. Returns the count.
-inline constexpr int kMaxRefusals = 8;
+inline constexpr int kMaxRefusals = 10;
 int config_refusals(const landloc_params_t& p, const char* out[kMaxRefusals]);
 FlightPlan flight_plan_from(const landloc_params_t& p);
 // The deck's task, after every event: the authentication counters into the "landsec" log
@@ -30,5 +32,18 @@ SupervisorInputs supervisor_inputs(const landloc_params_t& p, const LocoAlgorith
                                    const float estimate_m[3]);
 void app_step(RoleSupervisor& supervisor, LocoAlgorithm& algo, const landloc_params_t& p, uint32_t t_ms,
               const float estimate_m[3]);
+
+// The app task's state between steps: the supervisor and the last ASL outcome it took.
+struct AppState {
+  RoleSupervisor supervisor;
+  AslOutcome asl{};
+};
+// The take-off layout of the self-localizing system from the parameters (AD0..AD2's points).
+swarm::AslTakeoffLayout takeoff_layout_from(const landloc_params_t& p);
+// The whole step: the estimator through `estimator` (the reset of a self-localizing AD too),
+// the ASL through the algorithm, the commander calls checked, refusals on the console, the
+// "landloc" log variables into `log`.
+void app_step(AppState& app, LocoAlgorithm& algo, const landloc_params_t& p, uint32_t t_ms, EstimatorLink& estimator,
+              landloc_log_t* log);
 
 }  // namespace landloc::cf

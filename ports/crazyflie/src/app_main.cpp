@@ -20,6 +20,8 @@
 #include "estimator_sink.hpp"
 #include "flight_sequence.hpp"
 #include "loco_algorithm.hpp"
+#include "oot_estimator.hpp"
+#include "role_supervisor.hpp"
 
 namespace landloc::cf {
 namespace {
@@ -35,7 +37,7 @@ static_assert(MAX_TIMEOUT == kWaitForeverMs, "locodeck.h MAX_TIMEOUT");
 // on the Crazyflie, and none is needed. ci/check_port.sh rejects any .init_array entry.
 LocoAlgorithm g_algorithm;
 QueueRangeSink g_sink;
-RoleSupervisor g_supervisor;
+AppState g_app;
 
 // The app-config fragment's CONFIG_APP_STACKSIZE and CONFIG_APP_PRIORITY (autoconf.h in the
 // firmware build; ci/check_port.sh and the host tests define them from the fragment): this
@@ -53,29 +55,100 @@ uint64_t clock_us() { return usecTimestamp(); }
 
 uint32_t now_ms() { return static_cast<uint32_t>(usecTimestamp() / 1000u); }
 
+// Each call's result is checked: a refused command (EBUSY while the commander is blocked, an
+// invalid plan) is said on the console; the sequence goes on by its clock, so a refused take-off
+// leaves the drone on the ground and a refused land leaves `fly` 1 -> 0 and the emergency stop.
 void run(const FlightStep& s) {
+  int r = 0;
+  const char* what = "";
   switch (s.command) {
-    case FlightCommand::Takeoff: crtpCommanderHighLevelTakeoff(s.position_m[2], s.duration_s); break;
-    case FlightCommand::GoTo:
-      crtpCommanderHighLevelGoTo(s.position_m[0], s.position_m[1], s.position_m[2], 0.0f, s.duration_s, false);
+    case FlightCommand::Takeoff:
+      what = "takeoff";
+      r = crtpCommanderHighLevelTakeoff(s.position_m[2], s.duration_s);
       break;
-    case FlightCommand::Land: crtpCommanderHighLevelLand(s.position_m[2], s.duration_s); break;
+    case FlightCommand::GoTo:
+      what = "go-to";
+      r = crtpCommanderHighLevelGoTo(s.position_m[0], s.position_m[1], s.position_m[2], 0.0f, s.duration_s, false);
+      break;
+    case FlightCommand::Land:
+      what = "land";
+      r = crtpCommanderHighLevelLand(s.position_m[2], s.duration_s);
+      break;
+    case FlightCommand::Hold: {
+      // The estimate jumped into the ASL frame: the planner forgets its old-frame setpoint, is
+      // told the state in the new one, and plans the hold from there (go_to from a disabled
+      // planner starts at the told state: crtp_commander_high_level.c go_to).
+      what = "hold (disable, tell state, go-to)";
+      r = crtpCommanderHighLevelDisable();
+      state_t told{};
+      told.position.x = s.position_m[0];
+      told.position.y = s.position_m[1];
+      told.position.z = s.position_m[2];
+      told.attitude.yaw = s.yaw_rad * (180.0f / 3.14159265358979f);  // state_t: degrees
+      crtpCommanderHighLevelTellState(&told);
+      if (r == 0) r = crtpCommanderHighLevelGoTo(s.position_m[0], s.position_m[1], s.position_m[2], s.yaw_rad, s.duration_s, false);
+      break;
+    }
     case FlightCommand::None: break;
   }
+  if (r != 0) consolePrintf("LANDLOC: the high-level commander refused %s (%d)\n", what, r);
 }
 
 // The position the Crazyflie's estimator (stock or out-of-tree) holds: stabilizer.c logs it as
 // stateEstimate.x/y/z whichever estimator runs.
 struct EstimateReader {
-  logVarId_t id[3] = {0, 0, 0};
+  logVarId_t id[4] = {0, 0, 0, 0};
   void open() {
     id[0] = logGetVarId("stateEstimate", "x");
     id[1] = logGetVarId("stateEstimate", "y");
     id[2] = logGetVarId("stateEstimate", "z");
+    id[3] = logGetVarId("stateEstimate", "yaw");
   }
   void read(float out_m[3]) const {
     for (int i = 0; i < 3; ++i) out_m[i] = logGetFloat(id[i]);
   }
+  float yaw_rad() const { return logGetFloat(id[3]) * (3.14159265358979f / 180.0f); }  // logged in degrees
+};
+
+// The drone's estimator for the app task: the log variables; the in-flight reset only through
+// the out-of-tree estimator (the stock EKF has none to a given position: kalman.resetEstimation
+// re-initialises the whole filter, attitude included).
+class FirmwareEstimator final : public EstimatorLink {
+ public:
+  void open() { reader_.open(); }
+  void read(EstimateNow* out) override {
+    reader_.read(out->position_m);
+    out->yaw_rad = reader_.yaw_rad();
+  }
+#if defined(CONFIG_ESTIMATOR_OOT)
+  bool can_reset() const override { return true; }
+  void request_reset(const swarm::AslEkfReset& r) override {
+    oot_estimator().request_reset(r.position_m, r.yaw_rad, r.position_std_m);
+  }
+  uint32_t resets_applied() const override { return oot_estimator().resets_applied(); }
+#else
+  bool can_reset() const override { return false; }
+  void request_reset(const swarm::AslEkfReset&) override {}
+  uint32_t resets_applied() const override { return 0; }
+#endif
+
+ private:
+  EstimateReader reader_;
+};
+
+// Fixed estimate, no reset: the overload of app_step without an estimator.
+class FixedEstimate final : public EstimatorLink {
+ public:
+  explicit FixedEstimate(const float estimate_m[3]) {
+    for (int i = 0; i < 3; ++i) now_.position_m[i] = estimate_m[i];
+  }
+  void read(EstimateNow* out) override { *out = now_; }
+  bool can_reset() const override { return false; }
+  void request_reset(const swarm::AslEkfReset&) override {}
+  uint32_t resets_applied() const override { return 0; }
+
+ private:
+  EstimateNow now_;
 };
 
 }  // namespace
@@ -84,6 +157,8 @@ SupervisorInputs supervisor_inputs(const landloc_params_t& p, const LocoAlgorith
                                    const float estimate_m[3]) {
   SupervisorInputs in;
   in.now_ms = t_ms;
+  in.system = p.system;
+  in.anchors_converged = algo.anchors_converged();
   in.anchor = p.role == static_cast<uint8_t>(SwarmRole::AnchorDrone);
   in.fly = p.fly != 0;
   in.serve = p.serve != 0;
@@ -98,23 +173,65 @@ SupervisorInputs supervisor_inputs(const landloc_params_t& p, const LocoAlgorith
   return in;
 }
 
+namespace {
+void step_with(RoleSupervisor& supervisor, AslOutcome& asl, LocoAlgorithm& algo, const landloc_params_t& p,
+               uint32_t t_ms, EstimatorLink& estimator, landloc_log_t* log) {
+  EstimateNow e;
+  estimator.read(&e);
+  AslOutcome newest;
+  if (algo.asl_outcome(&newest)) asl = newest;
+  SupervisorInputs in = supervisor_inputs(p, algo, t_ms, e.position_m);
+  in.asl.yaw_rad = e.yaw_rad;
+  in.asl.asl_phase = asl.phase;
+  in.asl.asl_leader = asl.leader;
+  in.asl.asl_position_m[0] = asl.position_m[0];
+  in.asl.asl_position_m[1] = asl.position_m[1];
+  in.asl.resets_applied = estimator.resets_applied();
+  in.asl.can_reset = estimator.can_reset();
+  in.asl.layout = takeoff_layout_from(p);
+  in.asl.anchors = algo.config().anchors;
+  in.asl.measurements_per_pair = p.aslMeas > 0 ? p.aslMeas : 100;
+  const SupervisorOutput out = supervisor.step(in);
+  if (out.say != nullptr) consolePrintf("%s\n", out.say);
+  if (out.begin_asl) {
+    asl = AslOutcome{};  // a new run: the last one's outcome is stale
+    algo.request_asl(out.asl_height_m, out.measurements_per_pair);
+  }
+  if (out.reset) estimator.request_reset(out.reset_to);
+  run(out.step);
+  if (out.request == ServeRequest::Serve) algo.request_serve(out.position_m, out.leader);
+  if (out.request == ServeRequest::Stop) algo.request_stop();
+  if (log != nullptr) {
+    log->phase = static_cast<uint8_t>(supervisor.sequence_phase());
+    log->aslPhase = static_cast<uint8_t>(asl.phase);
+    log->aslLead = asl.leader;
+    log->serving = algo.serving() ? 1 : 0;
+    log->aslX = supervisor.self_localizing().reset().position_m[0];
+    log->aslY = supervisor.self_localizing().reset().position_m[1];
+    log->ranges = algo.ranges_to_estimator();
+  }
+}
+}  // namespace
+
 void app_step(RoleSupervisor& supervisor, LocoAlgorithm& algo, const landloc_params_t& p, uint32_t t_ms,
               const float estimate_m[3]) {
-  const SupervisorOutput out = supervisor.step(supervisor_inputs(p, algo, t_ms, estimate_m));
-  run(out.step);
-  if (out.request == ServeRequest::Serve) algo.request_serve(out.position_m);
-  if (out.request == ServeRequest::Stop) algo.request_stop();
+  FixedEstimate e(estimate_m);
+  AslOutcome asl;
+  step_with(supervisor, asl, algo, p, t_ms, e, nullptr);
+}
+
+void app_step(AppState& app, LocoAlgorithm& algo, const landloc_params_t& p, uint32_t t_ms, EstimatorLink& estimator,
+              landloc_log_t* log) {
+  step_with(app.supervisor, app.asl, algo, p, t_ms, estimator, log);
 }
 
 namespace {
 void app_task(void*) {
   systemWaitStart();
-  EstimateReader estimate;
-  estimate.open();
+  FirmwareEstimator estimator;
+  estimator.open();
   for (;;) {
-    float p[3];
-    estimate.read(p);
-    app_step(g_supervisor, g_algorithm, landlocParams, now_ms(), p);
+    app_step(g_app, g_algorithm, landlocParams, now_ms(), estimator, &landlocLog);
     vTaskDelay(kFlightLoopTicks);
   }
 }

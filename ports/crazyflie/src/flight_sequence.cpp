@@ -44,31 +44,4 @@ FlightStep FlightSequence::step(uint32_t now_ms, bool fly, const FlightPlan& pla
   return {};
 }
 
-SupervisorOutput RoleSupervisor::step(const SupervisorInputs& in) {
-  SupervisorOutput out;
-  const FlightPhase before = flight_.phase();
-  // An MD's take-off waits for converged ranging: the trigger only reaches the sequence once it
-  // has, so a 0 → 1 of `fly` before that takes off as soon as it has.
-  const bool clear = in.anchor || before != FlightPhase::OnGround || in.ranging_converged;
-  out.step = flight_.step(in.now_ms, in.fly && clear, in.plan);
-  const FlightPhase after = flight_.phase();
-  if (before == FlightPhase::Landing && after == FlightPhase::OnGround) {
-    landed_after_flight_ = true;
-    landed_ms_ = in.now_ms;
-  }
-  if (!in.anchor) return out;
-  if (out.step.command == FlightCommand::Takeoff) landed_after_flight_ = false;
-  const bool on_ground = after == FlightPhase::OnGround;
-  const bool settled = landed_after_flight_ && in.now_ms - landed_ms_ >= kLandSettleMs;
-  const bool want = on_ground && (in.serve || settled);
-  if (want && !in.serving) {
-    out.request = ServeRequest::Serve;
-    const float* p = in.position_from_params ? in.param_position_m : in.estimate_m;
-    for (int i = 0; i < 3; ++i) out.position_m[i] = p[i];
-  } else if (!want && in.serving) {
-    out.request = ServeRequest::Stop;  // taking off (or serving no longer wanted)
-  }
-  return out;
-}
-
 }  // namespace landloc::cf

@@ -4,7 +4,8 @@
 // `height_m`, flies to (x, y) at that height and lands there: an anchor-drone's landing spot is
 // the position it then announces, a mission-drone's is its waypoint. RoleSupervisor puts the
 // swarm roles around it: an AD flies out, lands, settles and then serves with its landed
-// position; an MD waits on the ground for its ranging to converge before it takes off.
+// position; an MD waits on the ground for its ranging to converge before it takes off
+// (role_supervisor.hpp).
 #pragma once
 
 #include <cstdint>
@@ -19,12 +20,15 @@ struct FlightPlan {
   float land_s = 2.0f;
 };
 
-enum class FlightCommand : uint8_t { None, Takeoff, GoTo, Land };
+// Hold: the estimate has moved into a new frame (the self-localizing AD's EKF reset); the
+// commander is told so and holds at position_m, yaw_rad, reached in duration_s.
+enum class FlightCommand : uint8_t { None, Takeoff, GoTo, Land, Hold };
 
 struct FlightStep {
   FlightCommand command = FlightCommand::None;
   float position_m[3] = {0.0f, 0.0f, 0.0f};  // GoTo: absolute target; Takeoff/Land: z = height
   float duration_s = 0.0f;
+  float yaw_rad = 0.0f;  // Hold only (the other commands fly at yaw 0)
 };
 
 enum class FlightPhase : uint8_t { OnGround, TakingOff, Going, Landing };
@@ -47,41 +51,9 @@ class FlightSequence {
   FlightPlan plan_{};  // the plan of the flight in progress
 };
 
-struct SupervisorInputs {
-  uint32_t now_ms = 0;
-  bool anchor = false;             // role: AD (true) or MD
-  bool fly = false;                // the `fly` parameter
-  bool serve = false;              // AD: the `serve` parameter (hand-placed anchor)
-  bool serving = false;            // AD: the Loco algorithm serves
-  bool ranging_converged = false;  // MD: every anchor has delivered enough ranges
-  bool position_from_params = false;
-  float estimate_m[3] = {0.0f, 0.0f, 0.0f};  // the Crazyflie estimator's position now
-  float param_position_m[3] = {0.0f, 0.0f, 0.0f};
-  FlightPlan plan{};
-};
-
 enum class ServeRequest : uint8_t { None, Serve, Stop };
-
-struct SupervisorOutput {
-  FlightStep step{};
-  ServeRequest request = ServeRequest::None;
-  float position_m[3] = {0.0f, 0.0f, 0.0f};  // Serve: what the AD announces
-};
 
 // The estimate settles this long after the land command ends before an AD reads it (motors
 // stopped, the at-rest/flow updates have pulled the velocity to zero).
 inline constexpr uint32_t kLandSettleMs = 1000;
-
-class RoleSupervisor {
- public:
-  SupervisorOutput step(const SupervisorInputs& in);
-  FlightPhase phase() const { return flight_.phase(); }
-  bool landed_after_flight() const { return landed_after_flight_; }
-
- private:
-  FlightSequence flight_;
-  bool landed_after_flight_ = false;
-  uint32_t landed_ms_ = 0;
-};
-
 }  // namespace landloc::cf

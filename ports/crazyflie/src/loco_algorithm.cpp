@@ -9,6 +9,7 @@ namespace landloc::cf {
 namespace {
 constexpr uint8_t kRequestServe = 1;
 constexpr uint8_t kRequestStop = 2;
+constexpr uint8_t kRequestAsl = 3;
 }  // namespace
 
 bool same_stack(const AppConfig& a, const AppConfig& b) {
@@ -28,6 +29,15 @@ void LocoAlgorithm::init(dwDevice_s* dev, const AppConfig& config, swarm::Anchor
   sink_ = sink;
   clock_ = clock;
   radio_.attach(dev, config_.radio);
+  air_ = &radio_;
+  build();
+}
+
+void LocoAlgorithm::init_on(uwb::Radio* radio, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock) {
+  config_ = config;
+  sink_ = sink;
+  clock_ = clock;
+  air_ = radio;
   build();
 }
 
@@ -51,13 +61,19 @@ void LocoAlgorithm::build() {
   initiator_ = new (initiator_storage_) uwb::TwrInitiator(*node_, config_.twr, this);
   ad_ = nullptr;
   md_ = nullptr;
+  asl_ = nullptr;
+  asl_posted_ = swarm::AslPhase::Idle;
   if (config_.role == SwarmRole::AnchorDrone) {
     responder_ = new (responder_storage_) uwb::TwrResponder(*node_, config_.twr, this);
+    // After an ASL that AD_L led, the serving swarm is AD_L … AD_{M−1} (asl_frame.hpp).
+    if (serve_leader_ > config_.ad_index()) serve_leader_ = 0;
+    const swarm::AslServingSlot slot =
+        swarm::asl_serving_slot(config_.ad_index(), serve_leader_, config_.anchors, config_.first_ad_id);
     swarm::AnchorDroneConfig a;
-    a.index = config_.ad_index();
-    a.anchors = config_.anchors;
+    a.index = slot.index;
+    a.anchors = slot.anchors;
     a.mission_drones = config_.mission_drones;
-    a.first_ad_id = config_.first_ad_id;
+    a.first_ad_id = slot.first_ad_id;
     a.first_md_id = config_.first_md_id;
     a.slot_us = config_.slot_us;
     ad_ = new (ad_storage_) swarm::AnchorDroneRole(*node_, *initiator_, *messenger_, a);
@@ -70,16 +86,45 @@ void LocoAlgorithm::build() {
     responder_ = new (responder_storage_) uwb::TwrResponder(*node_, config_.twr, md_);
   }
   md_count_param_ = config_.mission_drones;
-  radio_.attach(radio_.device(), config_.radio);
+  if (air_ == &radio_) radio_.attach(radio_.device(), config_.radio);
   deadline_armed_ = false;
   ++counters_.rebuilds;
-  arm(node_->resume(radio_));
+  arm(node_->resume(*air_));
   snapshot();
+}
+
+void LocoAlgorithm::begin_asl(float hover_z_m, uint16_t measurements_per_pair) {
+  if (ad_ == nullptr || ad_->running() || asl_ != nullptr) return;
+  swarm::AslConfig a;
+  a.index = config_.ad_index();
+  a.anchors = config_.anchors;
+  a.first_ad_id = config_.first_ad_id;
+  a.measurements_per_pair = measurements_per_pair > 0 ? measurements_per_pair : 1;
+  a.hover_height_m = hover_z_m;
+  asl_ = new (asl_storage_) swarm::AslRole(*node_, *initiator_, *messenger_, a);
+  ++counters_.asl_runs;
+  arm(asl_->begin(*air_));
 }
 
 void LocoAlgorithm::snapshot() {
   serving_.store(ad_ != nullptr && ad_->running(), std::memory_order_release);
   converged_.store(ranging_converged(config_.converged_ranges), std::memory_order_release);
+  if (md_ != nullptr) {
+    uint8_t n = 0;
+    for (uint8_t k = 0; k < config_.anchors; ++k) n = static_cast<uint8_t>(n + (md_->ranges_from(k) >= config_.converged_ranges));
+    anchors_converged_.store(n, std::memory_order_release);
+    md_ranges_.store(md_->counters().ranges, std::memory_order_release);
+  }
+  // The ASL's outcome, posted whole when its phase moves (the app task reads the newest).
+  if (asl_ != nullptr && asl_->phase() != asl_posted_) {
+    asl_posted_ = asl_->phase();
+    MailMessage<3> m;
+    m.kind = static_cast<uint8_t>(asl_posted_);
+    m.value[0] = static_cast<float>(asl_->leader_index());
+    m.value[1] = asl_->position()[0];
+    m.value[2] = asl_->position()[1];
+    asl_out_.post(m);
+  }
 }
 
 bool LocoAlgorithm::exchange_running() const {
@@ -108,32 +153,64 @@ void LocoAlgorithm::update_config(const AppConfig& config) {
   if (!exchange_running()) build();  // not serving: the new count is part of the next start
 }
 
-void LocoAlgorithm::request_serve(const float position_m[3]) {
-  MailMessage<3> m;
+void LocoAlgorithm::request_serve(const float position_m[3], uint8_t leader) {
+  MailMessage<4> m;
   m.kind = kRequestServe;
   for (int i = 0; i < 3; ++i) m.value[i] = position_m[i];
+  m.value[3] = static_cast<float>(leader);
   requests_.post(m);
 }
 
 void LocoAlgorithm::request_stop() {
-  MailMessage<3> m;
+  MailMessage<4> m;
   m.kind = kRequestStop;
   requests_.post(m);
 }
 
+void LocoAlgorithm::request_asl(float hover_z_m, uint16_t measurements_per_pair) {
+  MailMessage<4> m;
+  m.kind = kRequestAsl;
+  m.value[0] = hover_z_m;
+  m.value[1] = static_cast<float>(measurements_per_pair);
+  requests_.post(m);
+}
+
+bool LocoAlgorithm::asl_outcome(AslOutcome* out) {
+  MailMessage<3> m;
+  if (!asl_out_.take(&m)) return false;
+  out->phase = static_cast<swarm::AslPhase>(m.kind);
+  out->leader = static_cast<uint8_t>(m.value[0]);
+  out->position_m[0] = m.value[1];
+  out->position_m[1] = m.value[2];
+  return true;
+}
+
 void LocoAlgorithm::take_requests() {
-  MailMessage<3> r;
+  MailMessage<4> r;
   if (!requests_.take(&r) || ad_ == nullptr) return;
   if (r.kind == kRequestStop) {
-    if (ad_->running()) ad_->stop(radio_);
+    if (ad_->running()) ad_->stop(*air_);
+    return;
+  }
+  if (r.kind == kRequestAsl) {
+    begin_asl(r.value[0], static_cast<uint16_t>(r.value[1]));
     return;
   }
   if (r.kind != kRequestServe) return;
+  const float leader_f = r.value[3];
+  const uint8_t leader = leader_f >= 0.0f && leader_f < static_cast<float>(config_.anchors) ? static_cast<uint8_t>(leader_f) : 0;
+  if (!ad_->running() && (asl_ != nullptr || leader != serve_leader_)) {
+    // Serving after the ASL: the AD role in the slot of the swarm that remains (a new stack;
+    // the ASL's exchanges, if any still run, are abandoned: the ASL is over for this AD).
+    serve_leader_ = leader;
+    build();
+  }
   ad_->set_position(r.value);  // a serving AD announces the new one from its next poll
-  if (!ad_->running()) arm(ad_->start(radio_));
+  if (!ad_->running()) arm(ad_->start(*air_));
 }
 
 uwb::EventHandler& LocoAlgorithm::handler() {
+  if (asl_ != nullptr) return *asl_;
   if (ad_ != nullptr) return *ad_;
   return *node_;
 }
@@ -145,6 +222,15 @@ void LocoAlgorithm::arm(uwb::TimeoutUs timeout_us) {
   }
   deadline_armed_ = true;
   deadline_us_ = clock_() + timeout_us;
+}
+
+uint32_t LocoAlgorithm::on_radio_event(const uwb::RadioEvent& event) {
+  if (!initialized()) return kWaitForeverMs;
+  if (event.type == uwb::RadioEventType::SoftwareTimeout) return on_event(LocoEvent::Timeout);
+  arm(handler().on_event(*air_, event));
+  take_requests();
+  snapshot();
+  return next_wait_ms();
 }
 
 uint32_t LocoAlgorithm::on_event(LocoEvent event) {
@@ -166,7 +252,7 @@ uint32_t LocoAlgorithm::on_event(LocoEvent event) {
       }
       break;
   }
-  if (deliver) arm(handler().on_event(radio_, ev));
+  if (deliver) arm(handler().on_event(*air_, ev));
   take_requests();
   snapshot();
   return next_wait_ms();
@@ -174,7 +260,7 @@ uint32_t LocoAlgorithm::on_event(LocoEvent event) {
 
 uint32_t LocoAlgorithm::next_wait_ms() const {
   uint32_t cap = kWaitForeverMs;
-  if (ad_ != nullptr && !ad_->running()) cap = kRequestPollMs;
+  if (ad_ != nullptr && !ad_->running()) cap = kRequestPollMs;  // also during the ASL: its serve request
   if (!deadline_armed_) return cap;
   const uint64_t now = clock_();
   if (deadline_us_ <= now) return 1;
@@ -183,6 +269,7 @@ uint32_t LocoAlgorithm::next_wait_ms() const {
 }
 
 void LocoAlgorithm::on_range(const uwb::RangeResult& result) {
+  if (asl_ != nullptr) asl_->on_range(result);  // its own polls' ranges (and the responder's, which it ignores)
   if (result.status == uwb::RangeStatus::Ok) {
     ++ranges_ok_;
   } else {

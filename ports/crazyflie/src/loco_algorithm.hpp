@@ -19,6 +19,8 @@
 #include <cstdint>
 
 #include "core/swarm/anchor_drone.hpp"
+#include "core/swarm/asl/asl_frame.hpp"
+#include "core/swarm/asl/asl_role.hpp"
 #include "core/swarm/mission_drone.hpp"
 #include "core/uwb/messaging.hpp"
 #include "core/uwb/frame_auth.hpp"
@@ -69,11 +71,20 @@ struct AppConfig {
 // Same stack (a rebuild is needed when not); the MD count is not part of it (see update_config).
 bool same_stack(const AppConfig& a, const AppConfig& b);
 
+// What the deck's task publishes of the anchor self-localization for the app task, whole
+// (Mailbox): core's AslPhase, the leader's index, this AD's ASL position (x, y; valid when Done).
+struct AslOutcome {
+  swarm::AslPhase phase = swarm::AslPhase::Idle;
+  uint8_t leader = 0;
+  float position_m[2] = {0.0f, 0.0f};
+};
+
 struct AlgorithmCounters {
   uint32_t software_timeouts = 0;
   uint32_t spurious_wakes = 0;  // eventTimeout before core's deadline (deck probe, request poll)
   uint32_t rebuilds = 0;
   uint32_t md_count_broadcasts = 0;  // AD0: MD-count changes handed to the role's broadcast
+  uint32_t asl_runs = 0;             // ASL begun on this AD
 };
 
 using ClockUs = uint64_t (*)();
@@ -86,6 +97,9 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   // The deck's init(dev): (re)builds the stack and leaves the radio listening. `sink` receives
   // an MD's ranges (the estimator).
   void init(dwDevice_s* dev, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock);
+  // The same stack over another core radio (the host tests' SimRadio): events then come in
+  // through on_radio_event, not the deck's uwbEvent_t.
+  void init_on(uwb::Radio* radio, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock);
   // Called with the parameters before every event. A changed stack is rebuilt once no exchange
   // runs. A changed MD count on a serving AD0 goes to the role's broadcast (followers and MDs
   // learn it over the air, as in core); on a serving follower it is ignored; otherwise it is
@@ -93,11 +107,21 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   void update_config(const AppConfig& config);
   // The deck's onEvent: returns the wait in ms (kWaitForeverMs for none).
   uint32_t on_event(LocoEvent event);
+  // A radio event in core's terms (what on_event makes of the deck's), same return.
+  uint32_t on_radio_event(const uwb::RadioEvent& event);
 
   // From the app task (any task): an AD starts serving with `position_m` announced in its polls,
   // or stops. Taken up by the deck's task at its next event (≤ kRequestPollMs later).
-  void request_serve(const float position_m[3]);
+  // `leader` is the AD that led the ASL before (0 without one): after a succession the AD
+  // serves in the slot asl_serving_slot gives (AD_L … AD_{M−1} as AD0 … AD_{M−1−L}).
+  void request_serve(const float position_m[3], uint8_t leader = 0);
   void request_stop();
+  // An AD that does not serve: run core's AslRole (leader or follower, succession included) at
+  // hover height `hover_z_m` with `measurements_per_pair` ranges per pair; its outcome comes
+  // back through asl_outcome(). Ignored on an MD or a serving AD.
+  void request_asl(float hover_z_m, uint16_t measurements_per_pair);
+  // App task (the one reader): the newest outcome the deck's task published, false if none new.
+  bool asl_outcome(AslOutcome* out);
 
   bool initialized() const { return node_ != nullptr; }
   // For other tasks (the app task): snapshots the deck's task takes after every event, so they
@@ -111,6 +135,10 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   const uwb::AuthCounters& auth_counters() const { return auth_.counters(); }
   const swarm::AnchorDroneRole* anchor_role() const { return ad_; }
   const swarm::MissionDroneRole* mission_role() const { return md_; }
+  const swarm::AslRole* asl_role() const { return asl_; }
+  // An MD (any task): how many anchors have delivered the take-off gate's ranges.
+  uint8_t anchors_converged() const { return anchors_converged_.load(std::memory_order_acquire); }
+  uint32_t ranges_to_estimator() const { return md_ranges_.load(std::memory_order_acquire); }
   Dw1000Radio& radio() { return radio_; }
 
   // An MD (deck's task): anchors heard (for the deck's getAnchorPosition / getAnchorIdList), and
@@ -127,6 +155,7 @@ class LocoAlgorithm final : public uwb::RangingObserver {
 
  private:
   void build();
+  void begin_asl(float hover_z_m, uint16_t measurements_per_pair);
   void take_requests();
   void snapshot();
   uwb::EventHandler& handler();
@@ -145,6 +174,7 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   alignas(uwb::Messenger) unsigned char messenger_storage_[sizeof(uwb::Messenger)] = {};
   alignas(swarm::AnchorDroneRole) unsigned char ad_storage_[sizeof(swarm::AnchorDroneRole)] = {};
   alignas(swarm::MissionDroneRole) unsigned char md_storage_[sizeof(swarm::MissionDroneRole)] = {};
+  alignas(swarm::AslRole) unsigned char asl_storage_[sizeof(swarm::AslRole)] = {};
   // Kept across rebuilds: a rebuild with the same key and epoch continues the counter, so the
   // receivers never see it go back (a counter reset in one epoch would read as a replay).
   uwb::FrameAuth auth_{};
@@ -157,11 +187,20 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   uwb::Messenger* messenger_ = nullptr;
   swarm::AnchorDroneRole* ad_ = nullptr;
   swarm::MissionDroneRole* md_ = nullptr;
+  swarm::AslRole* asl_ = nullptr;  // while the ASL runs (and after, until serving), the handler
+  uint8_t serve_leader_ = 0;       // the ASL leader the AD role's slot is built for
+  uwb::Radio* air_ = nullptr;      // the radio the stack runs on: &radio_ on the drone
   bool deadline_armed_ = false;
   uint64_t deadline_us_ = 0;
   uint8_t md_count_param_ = 0;  // the MD count of the parameters last seen
-  // Requests from the app task, each handed over whole (kind 1 serve at value[0..2], 2 stop).
-  Mailbox<3> requests_{};
+  // Requests from the app task, each handed over whole (kind 1 serve at value[0..2] with the
+  // ASL leader in value[3], 2 stop, 3 ASL with the hover height in value[0] and n_meas in [1]).
+  Mailbox<4> requests_{};
+  // The ASL's outcome to the app task (kind: AslPhase, value: leader, x, y), posted on change.
+  Mailbox<3> asl_out_{};
+  swarm::AslPhase asl_posted_ = swarm::AslPhase::Idle;
+  std::atomic<uint8_t> anchors_converged_{0};
+  std::atomic<uint32_t> md_ranges_{0};
   std::atomic<bool> serving_{false};
   std::atomic<bool> converged_{false};
   AlgorithmCounters counters_{};

@@ -100,11 +100,26 @@ void OotEstimator::process(const measurement_t& m, uint32_t t_us) {
   }
 }
 
+void OotEstimator::request_reset(const float position_m[3], float yaw_rad, float position_std_m) {
+  MailMessage<5> m;
+  m.kind = 1;
+  for (int i = 0; i < 3; ++i) m.value[i] = position_m[i];
+  m.value[3] = yaw_rad;
+  m.value[4] = position_std_m;
+  reset_requests_.post(m);
+}
+
 void OotEstimator::run_once(uint32_t t_us, bool flying) {
   if (!initialized()) return;
   // The stock estimator hands supervisorIsFlying() to every prediction (estimator_kalman.c →
   // kalmanCorePredict): thrust axis + drag while flying, the full accelerometer on the ground.
   estimator_->set_flying(flying);
+  // The self-localizing AD's hand-over into the ASL frame (app task), taken whole.
+  MailMessage<5> r;
+  if (reset_requests_.take(&r)) {
+    estimator_->reset_known(Eigen::Vector3f(r.value[0], r.value[1], r.value[2]), r.value[3], r.value[4]);
+    resets_applied_.fetch_add(1, std::memory_order_release);
+  }
   measurement_t m;
   clock_.begin_drain(t_us);
   while (estimatorDequeue(&m)) process(m, m.type == MeasurementTypeAcceleration ? clock_.stamp_imu() : clock_.stamp_other());

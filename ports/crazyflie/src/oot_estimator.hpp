@@ -19,6 +19,7 @@
 #include "cf_firmware.h"
 #include "c/landloc_params.h"
 #include "core/estimation/ekf/estimator.hpp"
+#include "mailbox.hpp"
 
 namespace landloc::cf {
 
@@ -104,6 +105,12 @@ class OotEstimator {
   // The stabilizer's copy of the last published state (false before the first).
   bool read(state_t* out);
 
+  // Another task (the app's self-localizing sequence): reset to a known position and yaw (the
+  // ASL hand-over, Estimator::reset_known), applied whole at the task's next pass; the count of
+  // applied resets tells the requester when.
+  void request_reset(const float position_m[3], float yaw_rad, float position_std_m);
+  uint32_t resets_applied() const { return resets_applied_.load(std::memory_order_acquire); }
+
   const est::Estimator& estimator() const { return *estimator_; }
   const OotCounters& counters() const { return counters_; }
 
@@ -123,6 +130,8 @@ class OotEstimator {
   bool have_read_ = false;
   OotCounters counters_{};
   QueueClock clock_{};
+  Mailbox<5> reset_requests_{};  // x, y, z, yaw, σ
+  std::atomic<uint32_t> resets_applied_{0};
 };
 
 }  // namespace landloc::cf

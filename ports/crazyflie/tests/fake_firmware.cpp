@@ -19,6 +19,9 @@ std::vector<std::string> console;
 std::deque<measurement_t> queue;
 bool flying = false;
 float estimate_m[3] = {0.0f, 0.0f, 0.0f};
+float estimate_yaw_deg = 0.0f;
+std::function<void(const CommanderCall&)> on_commander;
+int commander_result = 0;
 
 uint64_t now_us() { return static_cast<uint64_t>(now_s * 1e6); }
 
@@ -62,6 +65,15 @@ void reset() {
   p.height = 0.5f;
   p.flyTime = 4.0f;
   p.startStd = 2.0f;
+  p.system = 1;
+  p.aslMeas = 100;
+  p.tko0x = -1.0f;
+  p.tko1x = 1.0f;
+  p.tko2y = 1.0f;
+  landlocLog = landloc_log_t{};
+  estimate_yaw_deg = 0.0f;
+  on_commander = nullptr;
+  commander_result = 0;
 }
 }  // namespace fake
 
@@ -83,6 +95,7 @@ extern "C" {
 
 landloc_params_t landlocParams = {};
 landloc_sec_log_t landlocSecLog = {};
+landloc_log_t landlocLog = {};
 uwbAlgorithm_t uwbTwrTagAlgorithm = {};
 
 BaseType_t xTaskCreate(TaskFunction_t pxTaskCode, const char* const, const uint16_t words, void* const, UBaseType_t,
@@ -203,25 +216,45 @@ bool estimatorDequeue(measurement_t* measurement) {
 
 bool supervisorIsFlying(void) { return fake::flying; }
 
-// stateEstimate.x/y/z → ids 1..3, read from fake::estimate_m.
+// stateEstimate.x/y/z → ids 1..3, read from fake::estimate_m; stateEstimate.yaw → 4 (degrees).
 logVarId_t logGetVarId(const char* group, const char* name) {
-  if (std::strcmp(group, "stateEstimate") != 0 || name[0] < 'x' || name[0] > 'z' || name[1] != 0) return 0xffff;
+  if (std::strcmp(group, "stateEstimate") != 0) return 0xffff;
+  if (std::strcmp(name, "yaw") == 0) return 4;
+  if (name[0] < 'x' || name[0] > 'z' || name[1] != 0) return 0xffff;
   return static_cast<logVarId_t>(1 + (name[0] - 'x'));
 }
-float logGetFloat(logVarId_t varid) { return varid >= 1 && varid <= 3 ? fake::estimate_m[varid - 1] : 0.0f; }
+float logGetFloat(logVarId_t varid) {
+  if (varid == 4) return fake::estimate_yaw_deg;
+  return varid >= 1 && varid <= 3 ? fake::estimate_m[varid - 1] : 0.0f;
+}
 
 int crtpCommanderHighLevelTakeoff(const float absoluteHeight_m, const float duration_s) {
   fake::commander.push_back(fmt_float("takeoff", absoluteHeight_m, duration_s));
-  return 0;
+  if (fake::on_commander) fake::on_commander({fake::CommanderCall::Takeoff, 0, 0, absoluteHeight_m, 0, duration_s});
+  return fake::commander_result;
 }
 int crtpCommanderHighLevelLand(const float absoluteHeight_m, const float duration_s) {
   fake::commander.push_back(fmt_float("land", absoluteHeight_m, duration_s));
-  return 0;
+  if (fake::on_commander) fake::on_commander({fake::CommanderCall::Land, 0, 0, absoluteHeight_m, 0, duration_s});
+  return fake::commander_result;
 }
-int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, const float, const float duration_s,
+int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, const float yaw, const float duration_s,
                                const bool relative) {
   fake::commander.push_back(fmt_float(relative ? "goto_rel" : "goto", x, y, z, duration_s));
-  return 0;
+  if (fake::on_commander) fake::on_commander({fake::CommanderCall::GoTo, x, y, z, yaw, duration_s});
+  return fake::commander_result;
+}
+int crtpCommanderHighLevelDisable() {
+  fake::commander.push_back("disable");
+  if (fake::on_commander) fake::on_commander({fake::CommanderCall::Disable, 0, 0, 0, 0, 0});
+  return fake::commander_result;
+}
+void crtpCommanderHighLevelTellState(const state_t* state) {
+  fake::commander.push_back(fmt_float("tell", state->position.x, state->position.y, state->position.z, state->attitude.yaw));
+  if (fake::on_commander) {
+    fake::on_commander({fake::CommanderCall::TellState, state->position.x, state->position.y, state->position.z,
+                        state->attitude.yaw * 3.14159265f / 180.0f, 0});
+  }
 }
 
 }  // extern "C"

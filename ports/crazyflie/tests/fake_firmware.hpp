@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -55,5 +56,13 @@ extern std::vector<std::string> console;  // consolePrintf output, one entry per
 extern std::deque<measurement_t> queue;  // the firmware's measurement queue (estimatorEnqueue → estimatorDequeue)
 extern bool flying;                      // supervisorIsFlying()
 extern float estimate_m[3];              // logGetFloat of stateEstimate.x/y/z
+extern float estimate_yaw_deg;           // logGetFloat of stateEstimate.yaw
+// The high-level commander's calls, for a test that flies them (the simulator's commander).
+struct CommanderCall {
+  enum Kind { Takeoff, GoTo, Land, Disable, TellState } kind;
+  float x, y, z, yaw_rad, duration_s;
+};
+extern std::function<void(const CommanderCall&)> on_commander;
+extern int commander_result;             // what the commander calls return (0, or EBUSY)
 void reset();
 }  // namespace fake

@@ -40,9 +40,20 @@ landloc_params_t landlocParams = {
     .secOn = 0,
     .secEpoch = 0,
     .reserved2 = 0,
+    .system = 1,
+    .reserved3 = 0,
+    .aslMeas = 100,
+    /* The paper's take-off points (§V: (-1,0), (1,0), (0,1), (0,-1)). */
+    .tko0x = -1.0f,
+    .tko0y = 0.0f,
+    .tko1x = 1.0f,
+    .tko1y = 0.0f,
+    .tko2x = 0.0f,
+    .tko2y = 1.0f,
 };
 
 landloc_sec_log_t landlocSecLog = {0};
+landloc_log_t landlocLog = {0};
 
 PARAM_GROUP_START(landloc)
 PARAM_ADD(PARAM_UINT8, role, &landlocParams.role)
@@ -71,7 +82,25 @@ PARAM_ADD(PARAM_UINT32, secKey2, &landlocParams.secKey2)
 PARAM_ADD(PARAM_UINT32, secKey3, &landlocParams.secKey3)
 PARAM_ADD(PARAM_UINT8, secOn, &landlocParams.secOn)
 PARAM_ADD(PARAM_UINT8, secEpoch, &landlocParams.secEpoch)
+PARAM_ADD(PARAM_UINT8, system, &landlocParams.system)
+PARAM_ADD(PARAM_UINT16, aslMeas, &landlocParams.aslMeas)
+PARAM_ADD(PARAM_FLOAT, tko0x, &landlocParams.tko0x)
+PARAM_ADD(PARAM_FLOAT, tko0y, &landlocParams.tko0y)
+PARAM_ADD(PARAM_FLOAT, tko1x, &landlocParams.tko1x)
+PARAM_ADD(PARAM_FLOAT, tko1y, &landlocParams.tko1y)
+PARAM_ADD(PARAM_FLOAT, tko2x, &landlocParams.tko2x)
+PARAM_ADD(PARAM_FLOAT, tko2y, &landlocParams.tko2y)
 PARAM_GROUP_STOP(landloc)
+
+LOG_GROUP_START(landloc)
+LOG_ADD(LOG_UINT8, phase, &landlocLog.phase)
+LOG_ADD(LOG_UINT8, aslPhase, &landlocLog.aslPhase)
+LOG_ADD(LOG_UINT8, aslLead, &landlocLog.aslLead)
+LOG_ADD(LOG_UINT8, serving, &landlocLog.serving)
+LOG_ADD(LOG_FLOAT, aslX, &landlocLog.aslX)
+LOG_ADD(LOG_FLOAT, aslY, &landlocLog.aslY)
+LOG_ADD(LOG_UINT32, ranges, &landlocLog.ranges)
+LOG_GROUP_STOP(landloc)
 
 LOG_GROUP_START(landsec)
 LOG_ADD(LOG_UINT32, sealed, &landlocSecLog.sealed)

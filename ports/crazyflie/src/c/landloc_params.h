@@ -44,6 +44,22 @@ typedef struct {
   uint8_t secOn;     /* 1: authenticate (applied at the next stack rebuild, when no exchange runs) */
   uint8_t secEpoch;  /* this boot's number: must rise on every power-up (the provisioning tool keeps it) */
   uint16_t reserved2;
+  /* Which of the paper's systems an AD's `fly` runs (README "Flying the paper's systems"):
+   * 0 ideal landing (no flight: put down on the target, serve=1), 1 automatic landing (fly out
+   * from a known take-off point, land, serve), 2 self-localizing (take off, hover, anchor
+   * self-localization, fly to the target in the ASL's frame, land, serve). MDs fly alike in all. */
+  uint8_t system;
+  uint8_t reserved3;
+  uint16_t aslMeas;  /* ASL: ranges per AD pair (n_meas, paper: 100) */
+  /* The nominal take-off points of AD0, AD1, AD2 in the frame the targets are given in: the
+   * ASL frame is turned onto them (core/swarm/asl/asl_frame.hpp; AD0 leading: AD0 -> AD1 is +x,
+   * after AD0's succession by AD1: AD1 -> AD2). */
+  float tko0x;
+  float tko0y;
+  float tko1x;
+  float tko1y;
+  float tko2x;
+  float tko2y;
 } landloc_params_t;
 
 extern landloc_params_t landlocParams;
@@ -62,6 +78,20 @@ typedef struct {
 } landloc_sec_log_t;
 
 extern landloc_sec_log_t landlocSecLog;
+
+/* Log group "landloc": where each drone is in its sequence (written by the app task; the
+ * counters by the Loco deck task). Every field is at most 4 bytes and aligned. */
+typedef struct {
+  uint8_t phase;     /* the app's sequence: landloc::cf::SequencePhase */
+  uint8_t aslPhase;  /* core's AslPhase: 0 idle .. 5 done, 6 failed */
+  uint8_t aslLead;   /* the AD that led the ASL (0 unless AD0 was silent) */
+  uint8_t serving;   /* an AD: 1 while it serves */
+  float aslX;        /* the AD's ASL position turned into the take-off frame (m) */
+  float aslY;
+  uint32_t ranges;   /* an MD: ranges handed to the estimator */
+} landloc_log_t;
+
+extern landloc_log_t landlocLog;
 
 #ifdef __cplusplus
 }

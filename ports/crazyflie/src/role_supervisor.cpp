@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: MIT
+#include "role_supervisor.hpp"
+
+namespace landloc::cf {
+
+SequencePhase RoleSupervisor::sequence_phase() const {
+  if (self_localizing_) return asl_.phase();
+  switch (flight_.phase()) {
+    case FlightPhase::TakingOff: return SequencePhase::TakingOff;
+    case FlightPhase::Going: return SequencePhase::Going;
+    case FlightPhase::Landing: return SequencePhase::Landing;
+    case FlightPhase::OnGround: break;
+  }
+  return SequencePhase::OnGround;
+}
+
+SupervisorOutput RoleSupervisor::md_step(const SupervisorInputs& in) {
+  SupervisorOutput out;
+  const bool rise = in.fly && !md_last_fly_;
+  md_last_fly_ = in.fly;
+  const FlightPhase before = flight_.phase();
+  if (rise && before == FlightPhase::OnGround) {
+    md_armed_ = true;
+    md_armed_ms_ = in.now_ms;
+  }
+  if (!in.fly) md_armed_ = false;
+  // An MD's take-off waits for converged ranging: the trigger only reaches the sequence once it
+  // has (a 0 → 1 of `fly` before that takes off as soon as it has), and the wait is bounded.
+  bool clear = before != FlightPhase::OnGround;
+  if (before == FlightPhase::OnGround && md_armed_) {
+    const uint32_t waited = in.now_ms - md_armed_ms_;
+    if (in.ranging_converged) {
+      clear = true;
+    } else if (waited >= kMdPartialGateMs && in.anchors_converged >= kMdMinAnchors) {
+      clear = true;
+      out.say = "LANDLOC: MD: after 10 s not every anchor has converged: taking off with the ones (>= 3) that have";
+    } else if (waited >= kMdGateTimeoutMs) {
+      md_armed_ = false;
+      out.say = "LANDLOC: MD: ranging has not converged within 30 s (fewer than 3 anchors heard): not taking off; fly 0 then 1 retries";
+    }
+  }
+  out.step = flight_.step(in.now_ms, in.fly && clear, in.plan);
+  if (out.step.command == FlightCommand::Takeoff) md_armed_ = false;
+  if (before == FlightPhase::Landing && flight_.phase() == FlightPhase::OnGround) {
+    landed_after_flight_ = true;
+    landed_ms_ = in.now_ms;
+  }
+  return out;
+}
+
+SupervisorOutput RoleSupervisor::step(const SupervisorInputs& in) {
+  if (!in.anchor) return md_step(in);
+  SupervisorOutput out;
+  // The self-localizing system: its own sequence, also to its end when `system` changes meanwhile.
+  const SequencePhase sl = asl_.phase();
+  const bool sl_under_way = sl != SequencePhase::OnGround && sl != SequencePhase::Failed && sl != SequencePhase::Serving;
+  if (sl_under_way || (in.system == 2 && flight_.phase() == FlightPhase::OnGround)) {
+    self_localizing_ = true;
+    SlInputs s = in.asl;
+    s.now_ms = in.now_ms;
+    s.fly = in.fly;
+    s.plan = in.plan;
+    s.serving = in.serving;
+    for (int i = 0; i < 3; ++i) s.estimate_m[i] = in.estimate_m[i];
+    const SlOutput o = asl_.step(s);
+    out.step = o.step;
+    out.request = o.request;
+    for (int i = 0; i < 3; ++i) out.position_m[i] = o.position_m[i];
+    out.leader = o.leader;
+    out.begin_asl = o.begin_asl;
+    out.asl_height_m = o.asl_height_m;
+    out.measurements_per_pair = o.measurements_per_pair;
+    out.reset = o.reset;
+    out.reset_to = o.reset_to;
+    out.say = o.say;
+    return out;
+  }
+  self_localizing_ = false;
+  const FlightPhase before = flight_.phase();
+  bool fly = in.fly;
+  if (in.system == 0 && before == FlightPhase::OnGround) {
+    // Ideal landing: the AD is put down on its target by hand; `fly` is refused (said once).
+    if (in.fly && !ideal_refused_) {
+      out.say = "LANDLOC: system 0 (ideal landing): an AD does not fly; put it on its target, posSrc=1 with x, y, z, then serve=1";
+    }
+    ideal_refused_ = in.fly;
+    fly = false;
+  }
+  out.step = flight_.step(in.now_ms, fly, in.plan);
+  const FlightPhase after = flight_.phase();
+  if (before == FlightPhase::Landing && after == FlightPhase::OnGround) {
+    landed_after_flight_ = true;
+    landed_ms_ = in.now_ms;
+  }
+  if (out.step.command == FlightCommand::Takeoff) landed_after_flight_ = false;
+  const bool on_ground = after == FlightPhase::OnGround;
+  const bool settled = landed_after_flight_ && in.now_ms - landed_ms_ >= kLandSettleMs;
+  const bool want = on_ground && (in.serve || settled);
+  if (want && !in.serving) {
+    out.request = ServeRequest::Serve;
+    const float* p = in.position_from_params ? in.param_position_m : in.estimate_m;
+    for (int i = 0; i < 3; ++i) out.position_m[i] = p[i];
+  } else if (!want && in.serving) {
+    out.request = ServeRequest::Stop;  // taking off (or serving no longer wanted)
+  }
+  return out;
+}
+
+}  // namespace landloc::cf
