@@ -40,5 +40,6 @@ file(STRINGS ${LANDLOC_CF_DIR}/app-config-oot LANDLOC_CF_APP_OPTIONS REGEX "^CON
 target_compile_definitions(landloc_crazyflie_port_tests PRIVATE LANDLOC_CF_API_ONLY CONFIG_ESTIMATOR_OOT=1 ${LANDLOC_CF_APP_OPTIONS})
 # firmware_api.h mirrors the firmware's C types (anonymous structs in unions): GNU C++, not ISO.
 target_compile_options(landloc_crazyflie_port_tests PRIVATE -Wno-pedantic)
-target_link_libraries(landloc_crazyflie_port_tests PRIVATE landloc_core GTest::gtest_main)
+# The self-localizing missions fly the port's glue on the simulator's SimRadio and drones.
+target_link_libraries(landloc_crazyflie_port_tests PRIVATE landloc_sim landloc_core GTest::gtest_main)
 gtest_discover_tests(landloc_crazyflie_port_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "crazyflie;port")

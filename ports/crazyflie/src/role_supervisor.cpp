@@ -22,21 +22,30 @@ SupervisorOutput RoleSupervisor::md_step(const SupervisorInputs& in) {
   if (rise && before == FlightPhase::OnGround) {
     md_armed_ = true;
     md_armed_ms_ = in.now_ms;
+    md_first_converged_ = false;
   }
   if (!in.fly) md_armed_ = false;
   // An MD's take-off waits for converged ranging: the trigger only reaches the sequence once it
   // has (a 0 → 1 of `fly` before that takes off as soon as it has), and the wait is bounded.
   bool clear = before != FlightPhase::OnGround;
   if (before == FlightPhase::OnGround && md_armed_) {
-    const uint32_t waited = in.now_ms - md_armed_ms_;
+    if (in.anchors_converged > 0 && !md_first_converged_) {
+      md_first_converged_ = true;
+      md_first_converged_ms_ = in.now_ms;
+    }
     if (in.ranging_converged) {
       clear = true;
-    } else if (waited >= kMdPartialGateMs && in.anchors_converged >= kMdMinAnchors) {
-      clear = true;
-      out.say = "LANDLOC: MD: after 10 s not every anchor has converged: taking off with the ones (>= 3) that have";
-    } else if (waited >= kMdGateTimeoutMs) {
+    } else if (md_first_converged_ && in.now_ms - md_first_converged_ms_ >= kMdPartialGateMs) {
+      if (in.anchors_converged >= kMdMinAnchors) {
+        clear = true;
+        out.say = "LANDLOC: MD: 10 s after the first anchor not every anchor has converged: taking off with the ones (>= 3) that have";
+      } else {
+        md_armed_ = false;
+        out.say = "LANDLOC: MD: 10 s after the first anchor fewer than 3 anchors have converged: not taking off; fly 0 then 1 retries";
+      }
+    } else if (!md_first_converged_ && in.now_ms - md_armed_ms_ >= kMdGateTimeoutMs) {
       md_armed_ = false;
-      out.say = "LANDLOC: MD: ranging has not converged within 30 s (fewer than 3 anchors heard): not taking off; fly 0 then 1 retries";
+      out.say = "LANDLOC: MD: no anchor's ranging has converged within 60 s: not taking off; fly 0 then 1 retries";
     }
   }
   out.step = flight_.step(in.now_ms, in.fly && clear, in.plan);

@@ -41,12 +41,13 @@ struct SupervisorOutput {
   const char* say = nullptr;                  // a console line (a refusal, a failure)
 };
 
-// An MD's take-off gate is bounded: after kMdPartialGateMs with `fly` set it takes off with the
-// anchors that have converged if they are at least kMdMinAnchors (a dead AD, or the AD0 an ASL
-// succession left out, never delivers); after kMdGateTimeoutMs it gives up (console line) until
-// `fly` goes 0 → 1 again.
+// An MD's take-off gate is bounded. Once the first anchor has converged, the others have
+// kMdPartialGateMs to follow; then the MD takes off with those that have if they are at least
+// kMdMinAnchors (a dead AD, or the AD0 an ASL succession left out, never delivers), or gives up.
+// With no anchor converged kMdGateTimeoutMs after `fly` it gives up too (console line each
+// time); `fly` 0 → 1 re-arms it.
 inline constexpr uint32_t kMdPartialGateMs = 10000;
-inline constexpr uint32_t kMdGateTimeoutMs = 30000;
+inline constexpr uint32_t kMdGateTimeoutMs = 60000;
 inline constexpr uint8_t kMdMinAnchors = 3;  // x, y from ranges, z from the ToF
 
 class RoleSupervisor {
@@ -66,6 +67,8 @@ class RoleSupervisor {
   bool md_armed_ = false;
   bool ideal_refused_ = false;
   uint32_t md_armed_ms_ = 0;
+  bool md_first_converged_ = false;
+  uint32_t md_first_converged_ms_ = 0;
   bool landed_after_flight_ = false;
   uint32_t landed_ms_ = 0;
 };

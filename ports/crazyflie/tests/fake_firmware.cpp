@@ -51,8 +51,15 @@ void reset() {
   for (float& e : estimate_m) e = 0.0f;
   // The defaults of src/c/landloc_params.c (a C file with the firmware's PARAM macros, not
   // compiled into the host tests).
-  landloc_params_t& p = landlocParams;
-  p = landloc_params_t{};
+  landlocParams = default_params();
+  landlocLog = landloc_log_t{};
+  estimate_yaw_deg = 0.0f;
+  on_commander = nullptr;
+  commander_result = 0;
+}
+
+landloc_params_t default_params() {
+  landloc_params_t p{};
   p.role = 0;
   p.id = 10;
   p.anchors = 4;
@@ -70,10 +77,7 @@ void reset() {
   p.tko0x = -1.0f;
   p.tko1x = 1.0f;
   p.tko2y = 1.0f;
-  landlocLog = landloc_log_t{};
-  estimate_yaw_deg = 0.0f;
-  on_commander = nullptr;
-  commander_result = 0;
+  return p;
 }
 }  // namespace fake
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "c/landloc_params.h"
 #include "cf_api/firmware_api.h"
 
 enum class FakeMode : uint8_t { Idle, Tx, Rx };
@@ -65,4 +66,5 @@ struct CommanderCall {
 extern std::function<void(const CommanderCall&)> on_commander;
 extern int commander_result;             // what the commander calls return (0, or EBUSY)
 void reset();
+landloc_params_t default_params();  // src/c/landloc_params.c's defaults
 }  // namespace fake

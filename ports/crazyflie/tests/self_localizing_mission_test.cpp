@@ -1,0 +1,442 @@
+// SPDX-License-Identifier: MIT
+// The port's own glue flown through whole self-localizing missions (paper §IV-C): each drone is
+// the port's LocoAlgorithm (the Loco deck's event loop: whole-ms waits, the deck's timeout
+// events) and its app step (AppState: parameters, role supervisor, self-localizing sequence,
+// commander calls, console lines), every 20 ms as the app task runs it, on the simulator's
+// SimRadio (timing, latency, collisions, noise) and a simulated Crazyflie (body, controller,
+// sensors, core's EKF with the flying switch). The high-level commander's calls the port makes
+// (fake firmware) fly the simulated commander; the estimator link is the simulated EKF.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app_config.hpp"
+#include "fake_firmware.hpp"
+#include "loco_algorithm.hpp"
+#include "role_supervisor.hpp"
+#include "sim/drone.hpp"
+#include "sim/paper_layout.hpp"
+#include "sim/uwb/uwb_testbed.hpp"
+
+namespace landloc::cf {
+namespace {
+
+sim::EventQueue* g_queue = nullptr;
+uint64_t sim_clock_us() { return static_cast<uint64_t>(sim::to_seconds(g_queue->now()) * 1e6); }
+
+// The simulated EKF as the app's estimator (what FirmwareEstimator is on the drone with the OOT
+// estimator: stateEstimate.*, and the reset handed to the estimator).
+class SimEstimator final : public EstimatorLink {
+ public:
+  explicit SimEstimator(sim::Drone& d) : d_(d) {}
+  void read(EstimateNow* out) override {
+    const est::NavState& s = d_.estimator().state();
+    for (int i = 0; i < 3; ++i) out->position_m[i] = s.position[i];
+    const Eigen::Matrix3f r = s.attitude.toRotationMatrix();
+    out->yaw_rad = std::atan2(r(1, 0), r(0, 0));
+  }
+  bool can_reset() const override { return true; }
+  void request_reset(const swarm::AslEkfReset& reset) override {
+    d_.estimator().reset_known(Eigen::Vector3f(reset.position_m[0], reset.position_m[1], reset.position_m[2]),
+                               reset.yaw_rad, reset.position_std_m);
+    ++applied_;
+  }
+  uint32_t resets_applied() const override { return applied_; }
+
+ private:
+  sim::Drone& d_;
+  uint32_t applied_ = 0;
+};
+
+struct SimCrazyflie {
+  SimCrazyflie(sim::EventQueue& q, sim::Medium& medium, const sim::DroneConfig& dc, const sim::SimRadioConfig& rc,
+               uint64_t seed)
+      : drone(q, nullptr, dc, seed), radio(q, medium, rc, seed), estimator(drone) {}
+  sim::Drone drone;
+  sim::SimRadio radio;
+  LocoAlgorithm algo;
+  AppState app;
+  landloc_params_t params{};
+  landloc_log_t log{};
+  SimEstimator estimator;
+  sim::EventId wake = sim::kNoEvent;
+  bool took_off = false;
+  double max_error_m = 0.0;  // estimate vs truth while airborne (MD)
+  double sum_sq_error = 0.0;
+  int samples = 0;
+};
+
+class Swarm {
+ public:
+  explicit Swarm(uint64_t seed) : bed_(sim::ChannelParams{}, seed), seed_(seed) {
+    fake::reset();
+    g_queue = &bed_.queue();
+  }
+  ~Swarm() { g_queue = nullptr; }
+
+  SimCrazyflie& add(const sim::DroneConfig& dc, const landloc_params_t& p, double ppm) {
+    sim::SimRadioConfig rc;
+    rc.air_key = 1000u + p.id;
+    rc.crystal_ppm = ppm;
+    rc.clock_start_ticks = sim::hash_keys(seed_, {0xC10C, p.id}) & uwb::kDeviceTimeMask;
+    rc.tx_antenna_delay_ticks = rc.rx_antenna_delay_ticks = p.antDelay;
+    drones_.push_back(std::make_unique<SimCrazyflie>(bed_.queue(), bed_.medium(), dc, rc, seed_));
+    SimCrazyflie* cf = drones_.back().get();
+    cf->params = p;
+    cf->radio.set_position(dc.start_position);
+    // The deck's init (landloc_init): refusals on the console, then the stack on this radio.
+    const char* refused[kMaxRefusals];
+    const int n = config_refusals(cf->params, refused);
+    for (int i = 0; i < n; ++i) fake::console.push_back(refused[i]);
+    cf->algo.init_on(&cf->radio, app_config_from(cf->params), &cf->drone, &sim_clock_us);
+    cf->radio.set_event_sink([this, cf](const uwb::RadioEvent& ev) { deck_wait(cf, cf->algo.on_radio_event(ev)); });
+    cf->drone.start();
+    deck_wait(cf, 1);
+    tick(cf);
+    return *cf;
+  }
+
+  void run_until(double t_s) { bed_.queue().run_until(sim::from_seconds(t_s)); }
+  double now_s() const { return sim::to_seconds(g_queue->now()); }
+
+ private:
+  // The deck's task: waits what onEvent returned (whole ms), then calls it with eventTimeout.
+  void deck_wait(SimCrazyflie* cf, uint32_t wait_ms) {
+    if (cf->wake != sim::kNoEvent) bed_.queue().cancel(cf->wake);
+    cf->wake = sim::kNoEvent;
+    if (wait_ms == kWaitForeverMs) wait_ms = 2000;  // locodeck.c's health probe
+    cf->wake = bed_.queue().schedule_in(sim::from_seconds(wait_ms * 1e-3), [this, cf] {
+      cf->wake = sim::kNoEvent;
+      deck_wait(cf, cf->algo.on_event(LocoEvent::Timeout));
+    });
+  }
+
+  // The app task every 20 ms (kFlightLoopTicks), and the antenna following the body.
+  void tick(SimCrazyflie* cf) {
+    bed_.queue().schedule_in(sim::from_seconds(0.02), [this, cf] {
+      cf->radio.set_position(cf->drone.antenna_position());
+      sim::Drone& d = cf->drone;
+      fake::on_commander = [&d, cf](const fake::CommanderCall& c) {
+        const double t = d.time_s();
+        switch (c.kind) {
+          case fake::CommanderCall::Takeoff:
+            d.commander().set_rest_pose(d.estimated_position(), 0.0);
+            d.commander().takeoff(t, c.z, c.duration_s);
+            cf->took_off = true;
+            break;
+          case fake::CommanderCall::GoTo: d.commander().go_to(t, c.x, c.y, c.z, c.yaw_rad, c.duration_s); break;
+          case fake::CommanderCall::Land: d.commander().land(t, c.duration_s); break;
+          case fake::CommanderCall::TellState:
+            d.commander().hold_in_new_frame(t, Eigen::Vector3d(c.x, c.y, c.z), c.yaw_rad);
+            break;
+          case fake::CommanderCall::Disable: break;
+        }
+      };
+      app_step(cf->app, cf->algo, cf->params, static_cast<uint32_t>(now_s() * 1000.0), cf->estimator, &cf->log);
+      fake::on_commander = nullptr;
+      if (cf->params.role == 0 && cf->took_off && d.body().state().position_m.z() > 0.2) {
+        const double e = (d.estimated_position() - d.body().state().position_m).head<2>().norm();
+        cf->max_error_m = std::max(cf->max_error_m, e);
+        cf->sum_sq_error += e * e;
+        ++cf->samples;
+      }
+      tick(cf);
+    });
+  }
+
+  sim::UwbTestbed bed_;
+  uint64_t seed_;
+  std::vector<std::unique_ptr<SimCrazyflie>> drones_;
+};
+
+landloc_params_t base_params() { return fake::default_params(); }
+
+landloc_params_t ad_params(uint8_t i) {
+  landloc_params_t p = base_params();
+  p.role = 1;
+  p.id = i;
+  p.anchors = 4;
+  p.mds = 2;
+  p.system = 2;
+  p.x = static_cast<float>(sim::kAdTargets[i].x());
+  p.y = static_cast<float>(sim::kAdTargets[i].y());
+  p.height = 0.5f;
+  p.flyTime = 5.0f;  // ≈ the simulator's 2.4–3.2 m at 0.5 m/s
+  p.aslMeas = 30;    // n_meas: a shorter ASL than the paper's 100 (the test's run time)
+  return p;
+}
+
+sim::DroneConfig ad_drone(int i) {
+  sim::DroneConfig c;
+  c.key = 100u + static_cast<uint32_t>(i);
+  c.stock_flying_switch = true;
+  // Put down near its nominal take-off point; its EKF starts its own frame at the origin (§IV-C).
+  const double off[4][2] = {{0.04, -0.03}, {-0.05, 0.02}, {0.03, 0.05}, {-0.02, -0.04}};
+  c.start_position = {sim::kAdTakeoffs[i].x() + off[i][0], sim::kAdTakeoffs[i].y() + off[i][1], 0.0};
+  c.believed_start = Eigen::Vector3d::Zero();
+  c.start_yaw_error_rad = 0.01 * (i - 1.5);
+  return c;
+}
+
+landloc_params_t md_params(uint8_t j, float x, float y) {
+  landloc_params_t p = base_params();
+  p.role = 0;
+  p.id = static_cast<uint8_t>(10 + j);
+  p.anchors = 4;
+  p.mds = 2;
+  p.x = x;
+  p.y = y;
+  p.height = 0.8f;
+  p.flyTime = 4.0f;
+  p.fly = 1;  // armed from the start: waits on the ground for the anchors (bounded)
+  return p;
+}
+
+sim::DroneConfig md_drone(int j) {
+  sim::DroneConfig c;
+  c.key = 200u + static_cast<uint32_t>(j);
+  c.stock_flying_switch = true;
+  const double phase = 3.14159265358979 * j;
+  c.start_position = {1.5 * std::cos(phase), 1.5 * std::sin(phase), 0.0};
+  c.known_start = false;  // as the simulator's MDs (and the OOT startStd 2 m)
+  c.unknown_start_xy_std_m = 2.0;
+  c.believed_start = Eigen::Vector3d::Zero();
+  return c;
+}
+
+std::string console_text() {
+  std::string s;
+  for (const std::string& l : fake::console) s += l + "\n";
+  return s;
+}
+
+void expect_ad_landed_and_serving(const SimCrazyflie& ad, int i) {
+  SCOPED_TRACE("AD" + std::to_string(i));
+  EXPECT_EQ(ad.app.supervisor.sequence_phase(), SequencePhase::Serving);
+  EXPECT_EQ(ad.algo.counters().asl_runs, 1u);
+  EXPECT_EQ(ad.app.asl.phase, swarm::AslPhase::Done);
+  EXPECT_TRUE(ad.algo.serving());
+  EXPECT_EQ(ad.log.serving, 1);
+  const Eigen::Vector3d truth = ad.drone.body().state().position_m;
+  EXPECT_LT(truth.z(), 0.05);  // landed
+  const Eigen::Vector2d target(ad.params.x, ad.params.y);
+  EXPECT_LT((truth.head<2>() - target).norm(), 0.6);  // paper: 0.38 m mean landing displacement
+  // It announces its estimate in the take-off frame: close to where it really stands.
+  const Eigen::Vector3f announced(ad.algo.anchor_role()->position()[0], ad.algo.anchor_role()->position()[1], 0.0f);
+  EXPECT_LT((announced.head<2>().cast<double>() - truth.head<2>()).norm(), 0.4);
+}
+
+TEST(SelfLocalizingMissionTest, AdsRunAslFlyInItsFrameLandAndServeAndMdsFlyWithBoundedError) {
+  Swarm swarm(7);
+  std::vector<SimCrazyflie*> ads, mds;
+  // Power-on order of the README: the followers first, AD0 last; the MDs.
+  for (int i = 3; i >= 0; --i) ads.insert(ads.begin(), &swarm.add(ad_drone(i), ad_params(static_cast<uint8_t>(i)), 3.0 * (i - 1.5)));
+  mds.push_back(&swarm.add(md_drone(0), md_params(0, 0.5f, 0.3f), 4.0));
+  mds.push_back(&swarm.add(md_drone(1), md_params(1, -0.4f, -0.5f), -6.0));
+  swarm.run_until(0.5);
+  // `fly` on AD3 … AD0 (cflib sets one drone after the other), within the ASL's 0.5 s per index.
+  for (int i = 3; i >= 0; --i) {
+    ads[i]->params.fly = 1;
+    swarm.run_until(0.5 + 0.05 * (4 - i));
+  }
+  swarm.run_until(6.0);
+  for (const SimCrazyflie* ad : ads) {
+    EXPECT_EQ(ad->algo.counters().asl_runs, 1u);  // begun 0.5 s after the take-off ended
+  }
+  swarm.run_until(40.0);
+  for (int i = 0; i < 4; ++i) expect_ad_landed_and_serving(*ads[i], i);
+  EXPECT_EQ(ads[0]->app.asl.leader, 0);
+  for (const SimCrazyflie* md : mds) {
+    SCOPED_TRACE("MD" + std::to_string(md->params.id));
+    EXPECT_TRUE(md->took_off);
+    EXPECT_GT(md->log.ranges, 200u);
+    ASSERT_GT(md->samples, 100);
+    const double rmse = std::sqrt(md->sum_sq_error / md->samples);
+    std::printf("MD%u: %d samples airborne, xy error RMSE %.3f m, max %.3f m\n", md->params.id, md->samples, rmse, md->max_error_m);
+  EXPECT_LT(rmse, 0.35) << "max " << md->max_error_m;  // paper: 0.278 m l-RMSE (self-localizing, 4 MDs)
+    EXPECT_LT(md->max_error_m, 0.8);
+    const Eigen::Vector3d truth = md->drone.body().state().position_m;
+    EXPECT_LT(truth.z(), 0.05);  // landed at the end of its flight
+    EXPECT_LT((truth.head<2>() - Eigen::Vector2d(md->params.x, md->params.y)).norm(), 0.6);
+  }
+  EXPECT_EQ(console_text().find("LANDLOC"), std::string::npos) << console_text();
+}
+
+TEST(SelfLocalizingMissionTest, AslWithAd0SilentIsLedByAd1AndTheMdsFlyOnTheThreeThatServe) {
+  Swarm swarm(11);
+  std::vector<SimCrazyflie*> ads, mds;
+  for (int i = 3; i >= 1; --i) ads.insert(ads.begin(), &swarm.add(ad_drone(i), ad_params(static_cast<uint8_t>(i)), 2.0 * (i - 1.5)));
+  mds.push_back(&swarm.add(md_drone(0), md_params(0, 0.6f, -0.2f), 5.0));
+  swarm.run_until(0.5);
+  for (SimCrazyflie* ad : ads) ad->params.fly = 1;  // AD0 never powered on
+  swarm.run_until(45.0);
+  for (int k = 0; k < 3; ++k) {
+    expect_ad_landed_and_serving(*ads[k], k + 1);
+    EXPECT_EQ(ads[k]->app.asl.leader, 1);
+    EXPECT_EQ(ads[k]->algo.anchor_role()->config().first_ad_id, 1);  // the slot the succession leaves
+    EXPECT_EQ(ads[k]->algo.anchor_role()->config().anchors, 3);
+  }
+  const SimCrazyflie& md = *mds[0];
+  EXPECT_TRUE(md.took_off);  // after the 10 s partial gate, on AD1..AD3
+  ASSERT_GT(md.samples, 100);
+  EXPECT_LT(std::sqrt(md.sum_sq_error / md.samples), 0.45) << "max " << md.max_error_m;
+  EXPECT_NE(console_text().find("not every anchor has converged"), std::string::npos) << console_text();
+}
+
+// ---- the sequence on its own: refusals and bounded waits -------------------------------------
+
+SlInputs sl_inputs(uint32_t t_ms, bool fly) {
+  SlInputs in;
+  in.now_ms = t_ms;
+  in.fly = fly;
+  in.can_reset = true;
+  in.layout.anchors = 3;
+  in.layout.xy_m[0][0] = -1.0f;
+  in.layout.xy_m[1][0] = 1.0f;
+  in.layout.xy_m[2][1] = 1.0f;
+  in.plan.target_m[0] = 2.0f;
+  in.plan.target_m[1] = -2.0f;
+  return in;
+}
+
+TEST(SelfLocalizingSequenceTest, WithoutAnEstimatorResetItRefusesToFlyAndSaysSo) {
+  SelfLocalizingSequence s;
+  SlInputs in = sl_inputs(0, true);
+  in.can_reset = false;  // the stock EKF
+  const SlOutput o = s.step(in);
+  EXPECT_EQ(o.step.command, FlightCommand::None);
+  ASSERT_NE(o.say, nullptr);
+  EXPECT_NE(std::string(o.say).find("LANDLOC_ESTIMATOR=oot"), std::string::npos);
+  EXPECT_EQ(s.phase(), SequencePhase::OnGround);
+}
+
+TEST(SelfLocalizingSequenceTest, CoincidentTakeoffPointsAndTooFewAnchorsAreRefused) {
+  SelfLocalizingSequence s;
+  SlInputs in = sl_inputs(0, true);
+  in.layout.xy_m[1][0] = -1.0f;  // AD1 on AD0's point: no +x
+  ASSERT_NE(s.step(in).say, nullptr);
+  SelfLocalizingSequence t;
+  in = sl_inputs(0, true);
+  in.anchors = 2;
+  const SlOutput o = t.step(in);
+  ASSERT_NE(o.say, nullptr);
+  EXPECT_NE(std::string(o.say).find("anchors >= 3"), std::string::npos);
+  EXPECT_EQ(o.step.command, FlightCommand::None);
+}
+
+TEST(SelfLocalizingSequenceTest, AnAslThatNeverEndsLandsTheDroneAfter15sAndSaysSo) {
+  SelfLocalizingSequence s;
+  EXPECT_EQ(s.step(sl_inputs(0, true)).step.command, FlightCommand::Takeoff);
+  s.step(sl_inputs(2000, true));                      // take-off over: hovering
+  EXPECT_TRUE(s.step(sl_inputs(2500, true)).begin_asl);  // 0.5 s later
+  SlInputs in = sl_inputs(2500 + kAslTimeoutMs - 20, true);
+  in.asl_phase = swarm::AslPhase::Acquiring;
+  EXPECT_EQ(s.step(in).step.command, FlightCommand::None);
+  in.now_ms = 2500 + kAslTimeoutMs;
+  const SlOutput o = s.step(in);
+  EXPECT_EQ(o.step.command, FlightCommand::Land);
+  ASSERT_NE(o.say, nullptr);
+  EXPECT_NE(std::string(o.say).find("15 s"), std::string::npos);
+  in.now_ms += 2000;
+  EXPECT_EQ(s.step(in).request, ServeRequest::None);
+  EXPECT_EQ(s.phase(), SequencePhase::Failed);  // never serves with an unknown position
+}
+
+TEST(SelfLocalizingSequenceTest, AResetTheEstimatorNeverAppliesIsBoundedToo) {
+  SelfLocalizingSequence s;
+  s.step(sl_inputs(0, true));
+  s.step(sl_inputs(2000, true));
+  s.step(sl_inputs(2500, true));
+  SlInputs in = sl_inputs(6000, true);
+  in.asl_phase = swarm::AslPhase::Done;
+  in.asl_position_m[0] = 2.0f;  // AD1 of the ASL frame, 2 m on +x of AD0
+  const SlOutput r = s.step(in);
+  ASSERT_TRUE(r.reset);
+  EXPECT_FLOAT_EQ(r.reset_to.position_m[0], 1.0f);  // AD0's take-off point + 2 m along AD0 → AD1
+  in.now_ms = 6000 + kAslResetTimeoutMs;
+  const SlOutput o = s.step(in);
+  EXPECT_EQ(o.step.command, FlightCommand::Land);
+  ASSERT_NE(o.say, nullptr);
+  EXPECT_EQ(s.phase(), SequencePhase::Aborting);
+}
+
+TEST(SelfLocalizingSequenceTest, FlyOneToZeroInTheAirLandsAtOnce) {
+  SelfLocalizingSequence s;
+  s.step(sl_inputs(0, true));
+  s.step(sl_inputs(2000, true));
+  const SlOutput o = s.step(sl_inputs(2100, false));
+  EXPECT_EQ(o.step.command, FlightCommand::Land);
+  EXPECT_EQ(s.phase(), SequencePhase::Aborting);
+}
+
+TEST(AppGlueTest, AnIdealLandingAdRefusesToFlyAndSaysSoOnce) {
+  fake::reset();
+  dwDevice_t dev;
+  LocoAlgorithm algo;
+  algo.init(&dev, app_config_from(landlocParams), nullptr, +[]() -> uint64_t { return fake::now_us(); });
+  landloc_params_t p = landlocParams;
+  p.role = 1;
+  p.id = 0;
+  p.system = 0;  // ideal landing: an AD's fly is refused, said once
+  p.fly = 1;
+  RoleSupervisor s;
+  const float e[3] = {0, 0, 0};
+  app_step(s, algo, p, 0, e);
+  app_step(s, algo, p, 20, e);
+  EXPECT_TRUE(fake::commander.empty());
+  ASSERT_EQ(fake::console.size(), 1u);
+  EXPECT_NE(fake::console[0].find("system 0"), std::string::npos) << fake::console[0];
+}
+
+TEST(AppGlueTest, AnMdsTakeoffGateIsBoundedOnTheAnchorsThatConverged) {
+  RoleSupervisor s;
+  SupervisorInputs in;
+  in.fly = true;
+  in.now_ms = 0;
+  s.step(in);
+  in.anchors_converged = 1;  // the first anchor converges at 5 s
+  in.now_ms = 5000;
+  EXPECT_EQ(s.step(in).step.command, FlightCommand::None);
+  in.anchors_converged = 2;  // fewer than 3 ten seconds later: gives up
+  in.now_ms = 5000 + kMdPartialGateMs;
+  SupervisorOutput o = s.step(in);
+  EXPECT_EQ(o.step.command, FlightCommand::None);
+  ASSERT_NE(o.say, nullptr);
+  EXPECT_NE(std::string(o.say).find("fewer than 3"), std::string::npos);
+  in.ranging_converged = true;  // disarmed: a late convergence does not take off by itself
+  in.now_ms += 20;
+  EXPECT_EQ(s.step(in).step.command, FlightCommand::None);
+  in.fly = false;
+  s.step(in);
+  in.fly = true;  // re-armed
+  in.now_ms += 20;
+  EXPECT_EQ(s.step(in).step.command, FlightCommand::Takeoff);
+  // Three of four converged, 10 s after the first: takes off with them.
+  RoleSupervisor t;
+  SupervisorInputs m;
+  m.fly = true;
+  m.anchors_converged = 3;
+  t.step(m);
+  m.now_ms = kMdPartialGateMs - 20;
+  EXPECT_EQ(t.step(m).step.command, FlightCommand::None);
+  m.now_ms = kMdPartialGateMs;
+  o = t.step(m);
+  EXPECT_EQ(o.step.command, FlightCommand::Takeoff);
+  ASSERT_NE(o.say, nullptr);
+  // No anchor at all: gives up after kMdGateTimeoutMs.
+  RoleSupervisor u;
+  SupervisorInputs n;
+  n.fly = true;
+  u.step(n);
+  n.now_ms = kMdGateTimeoutMs;
+  o = u.step(n);
+  ASSERT_NE(o.say, nullptr);
+  EXPECT_NE(std::string(o.say).find("60 s"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace landloc::cf
