@@ -64,16 +64,13 @@ void publish_security_log(const LocoAlgorithm& algo, landloc_sec_log_t* log) {
   log->unknownSender = a.rejected[static_cast<int>(uwb::AuthReject::UnknownSender)];
 }
 
-swarm::AslTakeoffLayout takeoff_layout_from(const landloc_params_t& p) {
-  swarm::AslTakeoffLayout l;
-  const uint8_t m = p.anchors < 3 ? p.anchors : 3;  // the parameters give AD0..AD2
-  l.anchors = m;
+void takeoff_points_from(const landloc_params_t& p, SlInputs* in) {
+  in->takeoff_points = p.anchors < 3 ? p.anchors : 3;  // the parameters give AD0..AD2
   const float xy[3][2] = {{p.tko0x, p.tko0y}, {p.tko1x, p.tko1y}, {p.tko2x, p.tko2y}};
-  for (uint8_t i = 0; i < m; ++i) {
-    l.xy_m[i][0] = xy[i][0];
-    l.xy_m[i][1] = xy[i][1];
+  for (int i = 0; i < 3; ++i) {
+    in->takeoff_xy_m[i][0] = xy[i][0];
+    in->takeoff_xy_m[i][1] = xy[i][1];
   }
-  return l;
 }
 
 FlightPlan flight_plan_from(const landloc_params_t& p) {

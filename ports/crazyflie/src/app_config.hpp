@@ -38,8 +38,8 @@ struct AppState {
   RoleSupervisor supervisor;
   AslOutcome asl{};
 };
-// The take-off layout of the self-localizing system from the parameters (AD0..AD2's points).
-swarm::AslTakeoffLayout takeoff_layout_from(const landloc_params_t& p);
+// The take-off points of the self-localizing system from the parameters (AD0..AD2's).
+void takeoff_points_from(const landloc_params_t& p, SlInputs* in);
 // The whole step: the estimator through `estimator` (the reset of a self-localizing AD too),
 // the ASL through the algorithm, the commander calls checked, refusals on the console, the
 // "landloc" log variables into `log`.

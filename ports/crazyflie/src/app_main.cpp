@@ -188,7 +188,7 @@ void step_with(RoleSupervisor& supervisor, AslOutcome& asl, LocoAlgorithm& algo,
   in.asl.asl_position_m[1] = asl.position_m[1];
   in.asl.resets_applied = estimator.resets_applied();
   in.asl.can_reset = estimator.can_reset();
-  in.asl.layout = takeoff_layout_from(p);
+  takeoff_points_from(p, &in.asl);
   in.asl.anchors = algo.config().anchors;
   in.asl.measurements_per_pair = p.aslMeas > 0 ? p.aslMeas : 100;
   const SupervisorOutput out = supervisor.step(in);

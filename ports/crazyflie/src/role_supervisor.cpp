@@ -65,13 +65,13 @@ SupervisorOutput RoleSupervisor::step(const SupervisorInputs& in) {
   const bool sl_under_way = sl != SequencePhase::OnGround && sl != SequencePhase::Failed && sl != SequencePhase::Serving;
   if (sl_under_way || (in.system == 2 && flight_.phase() == FlightPhase::OnGround)) {
     self_localizing_ = true;
-    SlInputs s = in.asl;
-    s.now_ms = in.now_ms;
-    s.fly = in.fly;
-    s.plan = in.plan;
-    s.serving = in.serving;
-    for (int i = 0; i < 3; ++i) s.estimate_m[i] = in.estimate_m[i];
-    const SlOutput o = asl_.step(s);
+    SlCommon c;
+    c.now_ms = in.now_ms;
+    c.fly = in.fly;
+    c.plan = &in.plan;
+    c.serving = in.serving;
+    c.estimate_m = in.estimate_m;
+    const SlOutput o = asl_.step(c, in.asl);
     out.step = o.step;
     out.request = o.request;
     for (int i = 0; i < 3; ++i) out.position_m[i] = o.position_m[i];

@@ -35,14 +35,24 @@ void SelfLocalizingSequence::abort(SlOutput* out, uint32_t now_ms, const char* w
   enter(SequencePhase::Aborting, now_ms);
 }
 
-SlOutput SelfLocalizingSequence::step(const SlInputs& in) {
+bool SelfLocalizingSequence::frame_for(const SlInputs& in, uint8_t leader, swarm::AslFrame* frame) {
+  swarm::AslTakeoffLayout layout;
+  layout.anchors = in.takeoff_points <= 3 ? in.takeoff_points : 3;
+  for (int i = 0; i < layout.anchors; ++i) {
+    layout.xy_m[i][0] = in.takeoff_xy_m[i][0];
+    layout.xy_m[i][1] = in.takeoff_xy_m[i][1];
+  }
+  return frame->set(layout, leader);
+}
+
+SlOutput SelfLocalizingSequence::step(const SlCommon& c, const SlInputs& in) {
   SlOutput out;
-  const bool rise = in.fly && !last_fly_;
-  const bool fall = !in.fly && last_fly_;
-  last_fly_ = in.fly;
-  const uint32_t since = in.now_ms - phase_ms_;
+  const bool rise = c.fly && !last_fly_;
+  const bool fall = !c.fly && last_fly_;
+  last_fly_ = c.fly;
+  const uint32_t since = c.now_ms - phase_ms_;
   if (fall && airborne(phase_)) {
-    abort(&out, in.now_ms, "LANDLOC: fly 1 -> 0: landing where it is, not serving");
+    abort(&out, c.now_ms, "LANDLOC: fly 1 -> 0: landing where it is, not serving");
     return out;
   }
   switch (phase_) {
@@ -61,48 +71,48 @@ SlOutput SelfLocalizingSequence::step(const SlInputs& in) {
       }
       {
         swarm::AslFrame f;
-        if (!f.set(in.layout, 0)) {
+        if (!frame_for(in, 0, &f)) {
           out.say = "LANDLOC: tko0x/y and tko1x/y (AD0's and AD1's take-off points) coincide: no ASL frame, not flying";
           break;
         }
       }
-      if (in.serving) out.request = ServeRequest::Stop;
-      plan_ = in.plan;
+      if (c.serving) out.request = ServeRequest::Stop;
+      plan_ = *c.plan;
       out.step = command(FlightCommand::Takeoff, 0.0f, 0.0f, plan_.height_m, plan_.takeoff_s);
-      enter(SequencePhase::TakingOff, in.now_ms);
+      enter(SequencePhase::TakingOff, c.now_ms);
       break;
     case SequencePhase::TakingOff:
-      if (since >= ms_of(plan_.takeoff_s)) enter(SequencePhase::Hovering, in.now_ms);
+      if (since >= ms_of(plan_.takeoff_s)) enter(SequencePhase::Hovering, c.now_ms);
       break;
     case SequencePhase::Hovering:
       if (since < kAslHoverMs) break;
       out.begin_asl = true;
       out.asl_height_m = plan_.height_m;
       out.measurements_per_pair = in.measurements_per_pair;
-      enter(SequencePhase::Localizing, in.now_ms);
+      enter(SequencePhase::Localizing, c.now_ms);
       break;
     case SequencePhase::Localizing: {
       if (in.asl_phase == swarm::AslPhase::Failed) {
-        abort(&out, in.now_ms, "LANDLOC: anchor self-localization failed (fewer than 3 ADs took part): landing, not serving");
+        abort(&out, c.now_ms, "LANDLOC: anchor self-localization failed (fewer than 3 ADs took part): landing, not serving");
         break;
       }
       if (in.asl_phase != swarm::AslPhase::Done) {
         if (since >= kAslTimeoutMs) {
-          abort(&out, in.now_ms, "LANDLOC: anchor self-localization did not complete within 15 s: landing, not serving");
+          abort(&out, c.now_ms, "LANDLOC: anchor self-localization did not complete within 15 s: landing, not serving");
         }
         break;
       }
       leader_ = in.asl_leader;
       swarm::AslFrame frame;
-      if (!frame.set(in.layout, leader_)) {
-        abort(&out, in.now_ms, "LANDLOC: the ASL's leader has no take-off frame (tko0..tko2 give AD0..AD2 only): landing, not serving");
+      if (!frame_for(in, leader_, &frame)) {
+        abort(&out, c.now_ms, "LANDLOC: the ASL's leader has no take-off frame (tko0..tko2 give AD0..AD2 only): landing, not serving");
         break;
       }
-      reset_ = frame.ekf_reset(in.asl_position_m, in.estimate_m[2], in.yaw_rad);
+      reset_ = frame.ekf_reset(in.asl_position_m, c.estimate_m[2], in.yaw_rad);
       out.reset = true;
       out.reset_to = reset_;
       resets_before_ = in.resets_applied;
-      enter(SequencePhase::Resetting, in.now_ms);
+      enter(SequencePhase::Resetting, c.now_ms);
       break;
     }
     case SequencePhase::Resetting:
@@ -110,34 +120,34 @@ SlOutput SelfLocalizingSequence::step(const SlInputs& in) {
         // The estimate is in the new frame now: the commander holds there (sim: hold_in_new_frame).
         out.step = command(FlightCommand::Hold, reset_.position_m[0], reset_.position_m[1], plan_.height_m,
                            static_cast<float>(kAslHoldMs) * 1e-3f, reset_.yaw_rad);
-        enter(SequencePhase::Holding, in.now_ms);
+        enter(SequencePhase::Holding, c.now_ms);
       } else if (since >= kAslResetTimeoutMs) {
-        abort(&out, in.now_ms, "LANDLOC: the estimator did not take the ASL position within 1 s: landing, not serving");
+        abort(&out, c.now_ms, "LANDLOC: the estimator did not take the ASL position within 1 s: landing, not serving");
       }
       break;
     case SequencePhase::Holding:
       if (since < kAslHoldMs) break;
       out.step = command(FlightCommand::GoTo, plan_.target_m[0], plan_.target_m[1], plan_.height_m, plan_.goto_s);
-      enter(SequencePhase::Going, in.now_ms);
+      enter(SequencePhase::Going, c.now_ms);
       break;
     case SequencePhase::Going:
       if (since < ms_of(plan_.goto_s) + kLandDelayMs) break;
       out.step = command(FlightCommand::Land, 0.0f, 0.0f, 0.0f, plan_.land_s);
-      enter(SequencePhase::Landing, in.now_ms);
+      enter(SequencePhase::Landing, c.now_ms);
       break;
     case SequencePhase::Landing:
-      if (since >= ms_of(plan_.land_s)) enter(SequencePhase::Settling, in.now_ms);
+      if (since >= ms_of(plan_.land_s)) enter(SequencePhase::Settling, c.now_ms);
       break;
     case SequencePhase::Settling:
       if (since < kLandSettleMs) break;
-      for (int i = 0; i < 3; ++i) served_m_[i] = in.estimate_m[i];
-      enter(SequencePhase::Serving, in.now_ms);
+      for (int i = 0; i < 3; ++i) served_m_[i] = c.estimate_m[i];
+      enter(SequencePhase::Serving, c.now_ms);
       break;
     case SequencePhase::Aborting:
-      if (since >= ms_of(plan_.land_s)) enter(SequencePhase::Failed, in.now_ms);
+      if (since >= ms_of(plan_.land_s)) enter(SequencePhase::Failed, c.now_ms);
       break;
   }
-  if (phase_ == SequencePhase::Serving && !in.serving && out.request == ServeRequest::None) {
+  if (phase_ == SequencePhase::Serving && !c.serving && out.request == ServeRequest::None) {
     // Asked again until the deck's task serves (a rebuild of its stack stops serving).
     out.request = ServeRequest::Serve;
     for (int i = 0; i < 3; ++i) out.position_m[i] = served_m_[i];

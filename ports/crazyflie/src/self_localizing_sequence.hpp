@@ -44,22 +44,30 @@ enum class SequencePhase : uint8_t {
   Failed,    // on the ground after a failure: not serving; a new `fly` 0 → 1 retries
 };
 
+// What the self-localizing sequence needs beyond the role supervisor's common inputs (the
+// time, `fly`, the flight plan, whether the deck serves, the estimate), which step() takes
+// from SupervisorInputs as they are (no copy: the app task's stack, ctest crazyflie_port_stack_budget).
 struct SlInputs {
-  uint32_t now_ms = 0;
-  bool fly = false;
-  FlightPlan plan{};
-  float estimate_m[3] = {0.0f, 0.0f, 0.0f};
   float yaw_rad = 0.0f;
-  bool serving = false;
   // The deck's newest ASL outcome (the app keeps the last one it took).
   swarm::AslPhase asl_phase = swarm::AslPhase::Idle;
   uint8_t asl_leader = 0;
   float asl_position_m[2] = {0.0f, 0.0f};
   uint32_t resets_applied = 0;  // the estimator's count of applied resets
   bool can_reset = false;       // false with the stock EKF (no reset to a given position in flight)
-  swarm::AslTakeoffLayout layout{};
+  // The nominal take-off points of AD0..AD2 (the parameters tko0..tko2), `takeoff_points` of them.
+  uint8_t takeoff_points = 0;
+  float takeoff_xy_m[3][2] = {};
   uint8_t anchors = 4;
   uint16_t measurements_per_pair = 100;
+};
+
+struct SlCommon {
+  uint32_t now_ms = 0;
+  bool fly = false;
+  const FlightPlan* plan = nullptr;
+  bool serving = false;
+  const float* estimate_m = nullptr;  // [3]
 };
 
 struct SlOutput {
@@ -77,7 +85,7 @@ struct SlOutput {
 
 class SelfLocalizingSequence {
  public:
-  SlOutput step(const SlInputs& in);
+  SlOutput step(const SlCommon& c, const SlInputs& in);
   SequencePhase phase() const { return phase_; }
   uint8_t leader() const { return leader_; }
   const swarm::AslEkfReset& reset() const { return reset_; }
@@ -85,6 +93,7 @@ class SelfLocalizingSequence {
  private:
   void enter(SequencePhase p, uint32_t now_ms);
   void abort(SlOutput* out, uint32_t now_ms, const char* why);
+  static bool frame_for(const SlInputs& in, uint8_t leader, swarm::AslFrame* frame);
 
   SequencePhase phase_ = SequencePhase::OnGround;
   uint32_t phase_ms_ = 0;

@@ -289,25 +289,34 @@ TEST(SelfLocalizingMissionTest, AslWithAd0SilentIsLedByAd1AndTheMdsFlyOnTheThree
 
 // ---- the sequence on its own: refusals and bounded waits -------------------------------------
 
-SlInputs sl_inputs(uint32_t t_ms, bool fly) {
+SlInputs sl_inputs() {
   SlInputs in;
-  in.now_ms = t_ms;
-  in.fly = fly;
   in.can_reset = true;
-  in.layout.anchors = 3;
-  in.layout.xy_m[0][0] = -1.0f;
-  in.layout.xy_m[1][0] = 1.0f;
-  in.layout.xy_m[2][1] = 1.0f;
-  in.plan.target_m[0] = 2.0f;
-  in.plan.target_m[1] = -2.0f;
+  in.takeoff_points = 3;
+  in.takeoff_xy_m[0][0] = -1.0f;
+  in.takeoff_xy_m[1][0] = 1.0f;
+  in.takeoff_xy_m[2][1] = 1.0f;
   return in;
+}
+
+SlOutput sl_step(SelfLocalizingSequence& s, uint32_t t_ms, bool fly, const SlInputs& in = sl_inputs()) {
+  static FlightPlan plan;
+  plan.target_m[0] = 2.0f;
+  plan.target_m[1] = -2.0f;
+  static const float estimate[3] = {0.0f, 0.0f, 0.5f};
+  SlCommon c;
+  c.now_ms = t_ms;
+  c.fly = fly;
+  c.plan = &plan;
+  c.estimate_m = estimate;
+  return s.step(c, in);
 }
 
 TEST(SelfLocalizingSequenceTest, WithoutAnEstimatorResetItRefusesToFlyAndSaysSo) {
   SelfLocalizingSequence s;
-  SlInputs in = sl_inputs(0, true);
+  SlInputs in = sl_inputs();
   in.can_reset = false;  // the stock EKF
-  const SlOutput o = s.step(in);
+  const SlOutput o = sl_step(s, 0, true, in);
   EXPECT_EQ(o.step.command, FlightCommand::None);
   ASSERT_NE(o.say, nullptr);
   EXPECT_NE(std::string(o.say).find("LANDLOC_ESTIMATOR=oot"), std::string::npos);
@@ -316,13 +325,15 @@ TEST(SelfLocalizingSequenceTest, WithoutAnEstimatorResetItRefusesToFlyAndSaysSo)
 
 TEST(SelfLocalizingSequenceTest, CoincidentTakeoffPointsAndTooFewAnchorsAreRefused) {
   SelfLocalizingSequence s;
-  SlInputs in = sl_inputs(0, true);
-  in.layout.xy_m[1][0] = -1.0f;  // AD1 on AD0's point: no +x
-  ASSERT_NE(s.step(in).say, nullptr);
+  SlInputs in = sl_inputs();
+  in.takeoff_xy_m[1][0] = -1.0f;  // AD1 on AD0's point: no +x
+  const SlOutput a = sl_step(s, 0, true, in);
+  ASSERT_NE(a.say, nullptr);
+  EXPECT_EQ(a.step.command, FlightCommand::None);
   SelfLocalizingSequence t;
-  in = sl_inputs(0, true);
+  in = sl_inputs();
   in.anchors = 2;
-  const SlOutput o = t.step(in);
+  const SlOutput o = sl_step(t, 0, true, in);
   ASSERT_NE(o.say, nullptr);
   EXPECT_NE(std::string(o.say).find("anchors >= 3"), std::string::npos);
   EXPECT_EQ(o.step.command, FlightCommand::None);
@@ -330,35 +341,34 @@ TEST(SelfLocalizingSequenceTest, CoincidentTakeoffPointsAndTooFewAnchorsAreRefus
 
 TEST(SelfLocalizingSequenceTest, AnAslThatNeverEndsLandsTheDroneAfter15sAndSaysSo) {
   SelfLocalizingSequence s;
-  EXPECT_EQ(s.step(sl_inputs(0, true)).step.command, FlightCommand::Takeoff);
-  s.step(sl_inputs(2000, true));                      // take-off over: hovering
-  EXPECT_TRUE(s.step(sl_inputs(2500, true)).begin_asl);  // 0.5 s later
-  SlInputs in = sl_inputs(2500 + kAslTimeoutMs - 20, true);
+  EXPECT_EQ(sl_step(s, 0, true).step.command, FlightCommand::Takeoff);
+  sl_step(s, 2000, true);                      // take-off over: hovering
+  EXPECT_TRUE(sl_step(s, 2500, true).begin_asl);  // 0.5 s later
+  SlInputs in = sl_inputs();
   in.asl_phase = swarm::AslPhase::Acquiring;
-  EXPECT_EQ(s.step(in).step.command, FlightCommand::None);
-  in.now_ms = 2500 + kAslTimeoutMs;
-  const SlOutput o = s.step(in);
+  EXPECT_EQ(sl_step(s, 2500 + kAslTimeoutMs - 20, true, in).step.command, FlightCommand::None);
+  const SlOutput o = sl_step(s, 2500 + kAslTimeoutMs, true, in);
   EXPECT_EQ(o.step.command, FlightCommand::Land);
   ASSERT_NE(o.say, nullptr);
   EXPECT_NE(std::string(o.say).find("15 s"), std::string::npos);
-  in.now_ms += 2000;
-  EXPECT_EQ(s.step(in).request, ServeRequest::None);
+  EXPECT_EQ(sl_step(s, 4500 + kAslTimeoutMs, true, in).request, ServeRequest::None);
   EXPECT_EQ(s.phase(), SequencePhase::Failed);  // never serves with an unknown position
 }
 
-TEST(SelfLocalizingSequenceTest, AResetTheEstimatorNeverAppliesIsBoundedToo) {
+TEST(SelfLocalizingSequenceTest, TheAslPositionGoesIntoTheTakeoffFrameAndAResetNeverAppliedIsBounded) {
   SelfLocalizingSequence s;
-  s.step(sl_inputs(0, true));
-  s.step(sl_inputs(2000, true));
-  s.step(sl_inputs(2500, true));
-  SlInputs in = sl_inputs(6000, true);
+  sl_step(s, 0, true);
+  sl_step(s, 2000, true);
+  sl_step(s, 2500, true);
+  SlInputs in = sl_inputs();
   in.asl_phase = swarm::AslPhase::Done;
   in.asl_position_m[0] = 2.0f;  // AD1 of the ASL frame, 2 m on +x of AD0
-  const SlOutput r = s.step(in);
+  const SlOutput r = sl_step(s, 6000, true, in);
   ASSERT_TRUE(r.reset);
   EXPECT_FLOAT_EQ(r.reset_to.position_m[0], 1.0f);  // AD0's take-off point + 2 m along AD0 → AD1
-  in.now_ms = 6000 + kAslResetTimeoutMs;
-  const SlOutput o = s.step(in);
+  EXPECT_FLOAT_EQ(r.reset_to.position_m[1], 0.0f);
+  EXPECT_FLOAT_EQ(r.reset_to.position_m[2], 0.5f);  // the EKF's own height
+  const SlOutput o = sl_step(s, 6000 + kAslResetTimeoutMs, true, in);
   EXPECT_EQ(o.step.command, FlightCommand::Land);
   ASSERT_NE(o.say, nullptr);
   EXPECT_EQ(s.phase(), SequencePhase::Aborting);
@@ -366,9 +376,9 @@ TEST(SelfLocalizingSequenceTest, AResetTheEstimatorNeverAppliesIsBoundedToo) {
 
 TEST(SelfLocalizingSequenceTest, FlyOneToZeroInTheAirLandsAtOnce) {
   SelfLocalizingSequence s;
-  s.step(sl_inputs(0, true));
-  s.step(sl_inputs(2000, true));
-  const SlOutput o = s.step(sl_inputs(2100, false));
+  sl_step(s, 0, true);
+  sl_step(s, 2000, true);
+  const SlOutput o = sl_step(s, 2100, false);
   EXPECT_EQ(o.step.command, FlightCommand::Land);
   EXPECT_EQ(s.phase(), SequencePhase::Aborting);
 }
