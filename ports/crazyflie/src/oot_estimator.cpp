@@ -207,14 +207,14 @@ OotEstimator g_oot;  // constant-initialized: no global constructor
 bool g_task_created = false;
 std::atomic<uint8_t> g_reset_requested{0};
 // kalmanTask's priority (config.h KALMAN_TASK_PRI 2). The stack is sized from the measured
-// deepest chain (ctest crazyflie_port_stack_budget, arm-none-eabi-gcc 12 -Os): 5 496 B through
-// the bias-state filter's prediction (EkfT<20>::predict 3 336 B + bound_covariance 1 688 B;
-// counted although the port runs without bias states, since its code is linked) + 256 B for
-// the FPU exception frame and margin = 5 752 B → 1 500 words (6 000 B, 248 B more). It comes
-// from FreeRTOS's heap (FREERTOS_HEAP_SIZE 30 000 B); a failed creation is said on the console
-// and fails the self-test.
+// deepest chain (ctest crazyflie_port_stack_budget, arm-none-eabi-gcc 12 -Os, every linked
+// override counted): 1 200 B through add_range → Ekf::fuse → reset_attitude_error, + 256 B for
+// the FPU exception frame = 1 456 B → 600 words (2 400 B: 944 B, 39 %, left). It was 1 500
+// words while the bias-state filter's prediction (EkfT<20>::predict 3 336 B) was linked; the
+// one-filter EKF freed that. It comes from FreeRTOS's heap (FREERTOS_HEAP_SIZE 30 000 B); a
+// failed creation is said on the console and fails the self-test.
 constexpr UBaseType_t kOotTaskPriority = 2;
-constexpr uint16_t kOotStackWords = 1500;
+constexpr uint16_t kOotStackWords = 600;
 
 void oot_task(void*) {
   systemWaitStart();
