@@ -189,7 +189,9 @@ void step_with(RoleSupervisor& supervisor, AslOutcome& asl, LocoAlgorithm& algo,
   in.asl.resets_applied = estimator.resets_applied();
   in.asl.can_reset = estimator.can_reset();
   takeoff_points_from(p, &in.asl);
-  in.asl.anchors = algo.config().anchors;
+  // M from the parameters, clamped as app_config_from does (not the deck task's config_, which
+  // it rewrites on a rebuild).
+  in.asl.anchors = p.anchors == 0 ? 1 : (p.anchors > swarm::kMaxAnchors ? swarm::kMaxAnchors : p.anchors);
   in.asl.measurements_per_pair = p.aslMeas > 0 ? p.aslMeas : 100;
   const SupervisorOutput out = supervisor.step(in);
   if (out.say != nullptr) consolePrintf("%s\n", out.say);
