@@ -27,6 +27,8 @@ add_executable(landloc_crazyflie_port_tests
   ${LANDLOC_CF_DIR}/src/flight_sequence.cpp
   ${LANDLOC_CF_DIR}/src/loco_algorithm.cpp
   ${LANDLOC_CF_DIR}/src/oot_estimator.cpp
+  ${LANDLOC_CF_DIR}/src/role_supervisor.cpp
+  ${LANDLOC_CF_DIR}/src/self_localizing_sequence.cpp
   ${LANDLOC_CF_DIR}/tests/fake_firmware.cpp)
 file(GLOB LANDLOC_CF_TESTS CONFIGURE_DEPENDS ${LANDLOC_CF_DIR}/tests/*_test.cpp)
 target_sources(landloc_crazyflie_port_tests PRIVATE ${LANDLOC_CF_TESTS})
@@ -38,5 +40,6 @@ file(STRINGS ${LANDLOC_CF_DIR}/app-config-oot LANDLOC_CF_APP_OPTIONS REGEX "^CON
 target_compile_definitions(landloc_crazyflie_port_tests PRIVATE LANDLOC_CF_API_ONLY CONFIG_ESTIMATOR_OOT=1 ${LANDLOC_CF_APP_OPTIONS})
 # firmware_api.h mirrors the firmware's C types (anonymous structs in unions): GNU C++, not ISO.
 target_compile_options(landloc_crazyflie_port_tests PRIVATE -Wno-pedantic)
-target_link_libraries(landloc_crazyflie_port_tests PRIVATE landloc_core GTest::gtest_main)
+# The self-localizing missions fly the port's glue on the simulator's SimRadio and drones.
+target_link_libraries(landloc_crazyflie_port_tests PRIVATE landloc_sim landloc_core GTest::gtest_main)
 gtest_discover_tests(landloc_crazyflie_port_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "crazyflie;port")

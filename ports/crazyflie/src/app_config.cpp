@@ -47,6 +47,8 @@ int config_refusals(const landloc_params_t& p, const char* out[kMaxRefusals]) {
   say(p.slotUs < kMinSlotUs, "LANDLOC: slotUs below 2500 us (one DS-TWR exchange): 2500");
   say(!(p.stdDev > 0.0f), "LANDLOC: stdDev not > 0: 0.10 m");
   say(!(p.height > 0.1f) || !(p.flyTime > 1.0f), "LANDLOC: height <= 0.1 m or flyTime <= 1 s: raised to 0.1 m / 1 s");
+  say(p.aslMeas == 0, "LANDLOC: aslMeas 0 (ranges per AD pair): 100");
+  say(p.system > 2, "LANDLOC: system is neither 0 (ideal), 1 (automatic) nor 2 (self-localizing): an AD's fly runs 1");
   return n;
 }
 
@@ -60,6 +62,15 @@ void publish_security_log(const LocoAlgorithm& algo, landloc_sec_log_t* log) {
   log->missingTag = a.rejected[static_cast<int>(uwb::AuthReject::MissingTag)];
   log->truncated = a.rejected[static_cast<int>(uwb::AuthReject::Truncated)];
   log->unknownSender = a.rejected[static_cast<int>(uwb::AuthReject::UnknownSender)];
+}
+
+void takeoff_points_from(const landloc_params_t& p, SlInputs* in) {
+  in->takeoff_points = p.anchors < 3 ? p.anchors : 3;  // the parameters give AD0..AD2
+  const float xy[3][2] = {{p.tko0x, p.tko0y}, {p.tko1x, p.tko1y}, {p.tko2x, p.tko2y}};
+  for (int i = 0; i < 3; ++i) {
+    in->takeoff_xy_m[i][0] = xy[i][0];
+    in->takeoff_xy_m[i][1] = xy[i][1];
+  }
 }
 
 FlightPlan flight_plan_from(const landloc_params_t& p) {

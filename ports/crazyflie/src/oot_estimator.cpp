@@ -100,11 +100,26 @@ void OotEstimator::process(const measurement_t& m, uint32_t t_us) {
   }
 }
 
+void OotEstimator::request_reset(const float position_m[3], float yaw_rad, float position_std_m) {
+  MailMessage<5> m;
+  m.kind = 1;
+  for (int i = 0; i < 3; ++i) m.value[i] = position_m[i];
+  m.value[3] = yaw_rad;
+  m.value[4] = position_std_m;
+  reset_requests_.post(m);
+}
+
 void OotEstimator::run_once(uint32_t t_us, bool flying) {
   if (!initialized()) return;
   // The stock estimator hands supervisorIsFlying() to every prediction (estimator_kalman.c →
   // kalmanCorePredict): thrust axis + drag while flying, the full accelerometer on the ground.
   estimator_->set_flying(flying);
+  // The self-localizing AD's hand-over into the ASL frame (app task), taken whole.
+  MailMessage<5> r;
+  if (reset_requests_.take(&r)) {
+    estimator_->reset_known(Eigen::Vector3f(r.value[0], r.value[1], r.value[2]), r.value[3], r.value[4]);
+    resets_applied_.fetch_add(1, std::memory_order_release);
+  }
   measurement_t m;
   clock_.begin_drain(t_us);
   while (estimatorDequeue(&m)) process(m, m.type == MeasurementTypeAcceleration ? clock_.stamp_imu() : clock_.stamp_other());
@@ -192,14 +207,14 @@ OotEstimator g_oot;  // constant-initialized: no global constructor
 bool g_task_created = false;
 std::atomic<uint8_t> g_reset_requested{0};
 // kalmanTask's priority (config.h KALMAN_TASK_PRI 2). The stack is sized from the measured
-// deepest chain (ctest crazyflie_port_stack_budget, arm-none-eabi-gcc 12 -Os): 5 496 B through
-// the bias-state filter's prediction (EkfT<20>::predict 3 336 B + bound_covariance 1 688 B;
-// counted although the port runs without bias states, since its code is linked) + 256 B for
-// the FPU exception frame and margin = 5 752 B → 1 500 words (6 000 B, 248 B more). It comes
-// from FreeRTOS's heap (FREERTOS_HEAP_SIZE 30 000 B); a failed creation is said on the console
-// and fails the self-test.
+// deepest chain (ctest crazyflie_port_stack_budget, arm-none-eabi-gcc 12 -Os, every linked
+// override counted): 1 200 B through add_range → Ekf::fuse → reset_attitude_error, + 256 B for
+// the FPU exception frame = 1 456 B → 600 words (2 400 B: 944 B, 39 %, left). It was 1 500
+// words while the bias-state filter's prediction (EkfT<20>::predict 3 336 B) was linked; the
+// one-filter EKF freed that. It comes from FreeRTOS's heap (FREERTOS_HEAP_SIZE 30 000 B); a
+// failed creation is said on the console and fails the self-test.
 constexpr UBaseType_t kOotTaskPriority = 2;
-constexpr uint16_t kOotStackWords = 1500;
+constexpr uint16_t kOotStackWords = 600;
 
 void oot_task(void*) {
   systemWaitStart();
