@@ -11,6 +11,7 @@ add_library(landloc_eval STATIC
   formation_metrics.cpp
   onboard_metrics.cpp
   log_replay.cpp
+  log_flying_state.cpp
   range_residuals.cpp
   dead_reckoning.cpp
   flow_residuals.cpp

@@ -68,6 +68,16 @@ bool load_anchors_csv(const std::string& path, std::map<int, Eigen::Vector3d>* o
   return true;
 }
 
+void ReplayConfig::use_profile(est::EstimatorProfile p) {
+  const est::EstimatorSettings s = est::make_estimator_settings(p);
+  profile = p;
+  estimator = s.estimator;
+  if (s.measurements.range_std_m > 0.0f) range_std_m = s.measurements.range_std_m;
+  if (s.measurements.tdoa_std_m > 0.0f) tdoa_std_m = s.measurements.tdoa_std_m;
+  if (s.measurements.flow_std_px > 0.0f) flow_std_px = s.measurements.flow_std_px;
+  if (s.measurements.tdoa_min_tof_height_m >= 0.0f) tdoa_min_height_m = s.measurements.tdoa_min_tof_height_m;
+}
+
 ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
   ReplayResult r;
   const io::EventLog* gyro = log.find("estGyroscope");
@@ -162,6 +172,14 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
   est::Estimator e(cfg.estimator);
   e.set_flying(cfg.flying == ReplayConfig::Flying::Always ||
                (cfg.flying == ReplayConfig::Flying::FromLog && !r.flying_from_log));
+  if (cfg.flying == ReplayConfig::Flying::FromTof) {
+    if (tof == nullptr || tof->size() == 0) {
+      r.error = "the flying state from the ToF needs estTOF records in the log";
+      return r;
+    }
+    r.flying_from_tof = flying_from_tof(*tof);
+  }
+  size_t next_flying_change = 0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const auto& [id, p] : cfg.anchors) centroid += p / static_cast<double>(cfg.anchors.size());
   bool initialised = false;
@@ -183,6 +201,9 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
     const double t_log_s = static_cast<double>(it.t - t0) * 1e-6;
     if (t_log_s < cfg.from_s) continue;
     if (t_log_s > cfg.to_s) break;
+    while (next_flying_change < r.flying_from_tof.size() && r.flying_from_tof[next_flying_change].t_us <= it.t) {
+      e.set_flying(r.flying_from_tof[next_flying_change++].flying);
+    }
     const Stream& s = streams[it.stream];
     const auto v = [&](int k) { return (*s.cols[k])[it.index]; };
     const auto t_us = static_cast<uint32_t>(it.t - t0);
@@ -214,7 +235,7 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
         est::TofMeasurement m;
         m.distance_m = static_cast<float>(v(0) * 1e-3);
         tof_height_m = m.distance_m;
-        m.std_m = static_cast<float>(0.0025 * (1.0 + std::exp(2.92 * (m.distance_m - 2.5))));  // REFERENCE §4
+        m.std_m = est::stock_tof_std_m(m.distance_m);  // REFERENCE §4
         // The estimate is the tag antenna, tag_offset_m.z above the body origin along body z: the
         // same reading measured from there is longer by that much (along the ToF's axis).
         if (cfg.tof_from_tag) m.distance_m += static_cast<float>(cfg.tag_offset_m.z());

@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 
 #include "core/estimation/ekf/estimator.hpp"
+#include "core/estimation/ekf/estimator_profile.hpp"
+#include "eval/log_flying_state.hpp"
 #include "io/usd_log.hpp"
 
 namespace landloc::eval {
@@ -71,8 +73,14 @@ struct ReplayConfig {
   //   the UTIL logs, which carry no flying state (on their real IMUs the full-accelerometer model
   //   drifts: 0425-traj13, truth init, xy 0.296 vs 0.168 m).
   // - Always / Never: flying (thrust-axis) / on the ground (full accelerometer) throughout.
-  enum class Flying { FromLog, Always, Never };
+  // - FromTof: from the ToF height (eval/log_flying_state.hpp), for logs that do not record it.
+  enum class Flying { FromLog, Always, Never, FromTof };
   Flying flying = Flying::FromLog;
+  // The estimator profile that ran (est::EstimatorProfile); set with use_profile().
+  est::EstimatorProfile profile = est::EstimatorProfile::Landloc;
+  // --profile: the profile's estimator configuration and measurement σ's (estimator_profile.hpp);
+  // landloc keeps this struct's defaults. Call before the options that change single settings.
+  void use_profile(est::EstimatorProfile p);
   // --full-accel: the ground model throughout, without the attitude reversion a standing drone
   // has (that pulls a flying one's attitude towards its start).
   void use_full_accelerometer() {
@@ -97,6 +105,7 @@ struct ReplayResult {
   uint32_t fused[est::kSourceCount] = {}, rejected[est::kSourceCount] = {};
   bool had_truth = false;
   bool flying_from_log = false;  // the log carried the flying state and the replay followed it
+  std::vector<FlyingChange> flying_from_tof;  // Flying::FromTof: the changes it detected
   // With drop_unknown_anchors: the ids the anchors file lacks, and the measurements that cost.
   std::vector<int> unknown_anchor_ids;
   size_t dropped_unknown_anchor = 0;

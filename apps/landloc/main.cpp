@@ -86,6 +86,8 @@ struct ReplayFeatures {
   bool full_accel = false;  // full-accelerometer motion model instead of the thrust-axis one
   bool drop_unknown_anchors = false;  // replay without the measurements to anchors the CSV lacks
   bool tof_from_tag = false;  // add the tag's lever arm to the ToF readings
+  std::string profile = "landloc";  // est::EstimatorProfile by name
+  bool flying_from_tof = false;  // the flying state from the ToF height (logs without sys.isFlying)
   double range_bias_prior_m = eval::kLpsTwrOffsetM;  // prior mean of every range bias (calibrated elsewhere)
   double range_bias_std_m = est::BiasStateConfig{}.range_std_m;
   double range_bias_walk = est::BiasStateConfig{}.range_random_walk;
@@ -94,12 +96,19 @@ struct ReplayFeatures {
 int replay_command(const std::string& log_path, const std::string& anchors_path, const std::string& tag_offset,
                    bool init_from_truth, const ReplayFeatures& features, const std::string& out_dir, bool figures) {
   eval::ReplayConfig cfg;
+  est::EstimatorProfile profile = est::EstimatorProfile::Landloc;
+  if (!est::parse_estimator_profile(features.profile.c_str(), &profile)) {
+    return fail("--profile: unknown profile '" + features.profile +
+                "' (landloc, crazyflie-stock, crazyflie-general-purpose)");
+  }
+  cfg.use_profile(profile);
   cfg.estimator.bias.accel = features.accel_bias;
   cfg.estimator.bias.range = features.range_bias;
   cfg.estimator.bias.range_prior_m = static_cast<float>(features.range_bias_prior_m);
   cfg.estimator.bias.range_std_m = static_cast<float>(features.range_bias_std_m);
   cfg.estimator.bias.range_random_walk = static_cast<float>(features.range_bias_walk);
   if (features.full_accel) cfg.use_full_accelerometer();
+  if (features.flying_from_tof) cfg.flying = eval::ReplayConfig::Flying::FromTof;
   cfg.tof_from_tag = features.tof_from_tag;
   cfg.drop_unknown_anchors = features.drop_unknown_anchors;
   std::string error;
@@ -120,6 +129,7 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
   nlohmann::json j;
   j["log"] = log_path;
   j["mode"] = r.mode;
+  j["profile"] = est::to_string(cfg.profile);
   j["init_from_truth"] = init_from_truth;
   j["features"] = {{"accel_bias", features.accel_bias},
                    {"range_bias", features.range_bias},
@@ -127,11 +137,18 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
                    {"range_bias_std_m", features.range_bias ? nlohmann::json(features.range_bias_std_m) : nlohmann::json()},
                    {"range_bias_walk_m_per_sqrt_s", features.range_bias ? nlohmann::json(features.range_bias_walk) : nlohmann::json()},
                    {"tof_from_tag", features.tof_from_tag},
-                   {"motion_model", cfg.flying == eval::ReplayConfig::Flying::Never ? "full_accelerometer"
+                   {"motion_model", cfg.flying == eval::ReplayConfig::Flying::Never || !cfg.estimator.use_flying_model ? "full_accelerometer"
                                   : r.flying_from_log                           ? "the log's flying state"
+                                  : cfg.flying == eval::ReplayConfig::Flying::FromTof ? "flying state from the ToF height"
                                                                                 : "thrust_axis"}};
   if (features.accel_bias) {
     j["estimated_bias"]["accel_mps2"] = {r.accel_bias_mps2.x(), r.accel_bias_mps2.y(), r.accel_bias_mps2.z()};
+  }
+  if (cfg.flying == eval::ReplayConfig::Flying::FromTof) {
+    // The changes the ToF height gave, [log time s, flying].
+    j["flying_from_tof"] = nlohmann::json::array();
+    const uint64_t t0 = read.log.record_count() > 0 && !r.flying_from_tof.empty() ? r.flying_from_tof.front().t_us : 0;
+    for (const auto& c : r.flying_from_tof) j["flying_from_tof"].push_back({static_cast<double>(c.t_us - t0) * 1e-6, c.flying});
   }
   for (const auto& [id, b] : r.range_bias_m) j["estimated_bias"]["range_m"][std::to_string(id)] = b;
   for (const auto& [id, p] : cfg.anchors) j["anchors_m"][std::to_string(id)] = {p.x(), p.y(), p.z()};  // for `view`
@@ -326,6 +343,8 @@ int main(int argc, char** argv) {
   replay->add_option("--tag-offset", tag_offset, "tag antenna in the body frame, x,y,z (m)");
   replay->add_flag("--init-from-truth", init_from_truth, "start the EKF at the first mocap pose");
   ReplayFeatures features;
+  replay->add_option("--profile", features.profile,
+                     "estimator profile: landloc (default), crazyflie-stock, crazyflie-general-purpose");
   replay->add_flag("--accel-bias", features.accel_bias, "estimate an accelerometer bias (z only with the thrust-axis model)");
   replay->add_flag("--range-bias", features.range_bias, "estimate a range bias per anchor (TWR: +b, TDoA: +b1 - b0)");
   replay->add_option("--range-bias-prior", features.range_bias_prior_m,
@@ -334,6 +353,8 @@ int main(int argc, char** argv) {
   replay->add_option("--range-bias-walk", features.range_bias_walk, "random walk of each range bias, m per sqrt(s)");
   replay->add_flag("--tof-lever-arm", features.tof_from_tag,
                    "add the tag antenna's height above the body origin (--tag-offset z) to each ToF reading");
+  replay->add_flag("--flying-from-tof", features.flying_from_tof,
+                   "switch the motion model on a flying state read from the ToF height (for logs without one)");
   replay->add_flag("--full-accel", features.full_accel, "full-accelerometer motion model instead of the thrust-axis one");
   replay->add_flag("--drop-unknown-anchors", features.drop_unknown_anchors,
                    "replay without the measurements to anchor ids the anchors file lacks (default: name them, exit 2)");

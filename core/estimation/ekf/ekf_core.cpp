@@ -224,6 +224,20 @@ void Ekf::add_process_noise(const Eigen::Matrix3f& R, float dt_s) {
   // the diagonal); gyro noise drives the attitude error; the extra states walk.
   const float sxy = noise_.accel_xy_mps2 * noise_.accel_xy_mps2, sz = noise_.accel_z_mps2 * noise_.accel_z_mps2;
   const float sigma2[3] = {sxy, sxy, sz};
+  if (noise_.process_noise_step_s > 0.0f) {
+    const float tau = noise_.process_noise_step_s, steps = dt_s / tau, t2 = tau * tau;
+    for (int i = 0; i < 3; ++i) {
+      P_[kPx + i][kPx + i] += steps * sigma2[i] * t2 * t2;
+      P_[kVx + i][kVx + i] += steps * sigma2[i] * t2;
+    }
+    const float g = noise_.gyro_rad_s * tau;
+    for (int i = kDx; i <= kDz; ++i) P_[i][i] += steps * g * g;
+    for (int r = kStateDim; r < n_; ++r) {
+      const float rw = extra_rw_[slot_[r - kStateDim]];
+      P_[r][r] += rw * rw * dt_s;
+    }
+    return;
+  }
   const float dt2 = dt_s * dt_s, cpp = 0.25f * dt2 * dt2, cpv = 0.5f * dt2 * dt_s;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {

@@ -24,6 +24,11 @@ struct EkfNoise {
   // Covariance bounds (Crazyflie: 1e-6 … 100).
   float min_variance = 1e-6f;
   float max_variance = 100.0f;
+  // 0: the noise of each prediction's interval dt (Q_vv = σ²·dt², with the position and
+  // cross terms). > 0: the stock estimator's way (estimator_kalman.c, kalmanCoreAddProcessNoise):
+  // diagonal only, (σ·τ)² on velocity, (σ·τ²)² on position and (σ_gyro·τ)² on attitude added
+  // every τ (its task loop, 1 ms), i.e. dt/τ times per prediction.
+  float process_noise_step_s = 0.0f;
 };
 
 // The two motion models of the Crazyflie's kalman_core (predictDt), chosen by the supervisor's

@@ -39,6 +39,8 @@ void Estimator::restart_clock() {
   imu_count_ = 0;
   clock_started_ = false;
   for (auto& s : status_) s = SourceStatus{};
+  twr_outliers_.reset();
+  tdoa_outliers_.reset();
 }
 
 void Estimator::reset_known(const Eigen::Vector3f& position, float yaw_rad, float position_std_m) {
@@ -75,7 +77,7 @@ void Estimator::flush_imu() {
   ImuAverage avg;
   avg.gyro_rad_s = gyro_sum_ / static_cast<float>(imu_count_);
   avg.accel_mps2 = accel_sum_ / static_cast<float>(imu_count_);
-  ekf_.predict(avg, static_cast<float>(elapsed) * 1e-6f, flying_);
+  ekf_.predict(avg, static_cast<float>(elapsed) * 1e-6f, flying_ && config_.use_flying_model);
   ++predictions_;
   gyro_sum_.setZero();
   accel_sum_.setZero();
@@ -99,9 +101,13 @@ FuseResult Estimator::add_scalar(Source source, const ScalarMeasurement& m, uint
 }
 
 FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
+  if (config_.twr_outlier_history && !twr_outliers_.accept(m.anchor_id, m.distance_m)) {
+    ++status_[static_cast<int>(Source::Range)].rejected_count;
+    return FuseResult::Rejected;
+  }
   if (config_.predict_before_update) flush_imu();
   ScalarMeasurement s = range_model(state(), m);
-  if (s.valid) {
+  if (s.valid && config_.range_curvature_noise) {
     // ‖p − a‖ is far from linear over a position uncertainty comparable to the distance: its
     // curvature error is ≈ σ²/(2d), added to the noise so an uncertain filter takes small steps
     // (an unknown start otherwise overshoots into a wrong place and the gate locks it there).
@@ -111,7 +117,8 @@ FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
   }
   const FuseResult r = add_scalar(Source::Range, with_range_bias(s, ekf_, m.anchor_id, -1), t_us);
   if (r == FuseResult::Rejected) {
-    if (++range_rejections_in_a_row_ >= config_.range_rejections_before_reset) {
+    if (config_.range_rejections_before_reset > 0 &&
+        ++range_rejections_in_a_row_ >= config_.range_rejections_before_reset) {
       ekf_.inflate_position(config_.reacquire_std_m);
       range_rejections_in_a_row_ = 0;
       ++position_resets_;
@@ -126,6 +133,11 @@ FuseResult Estimator::add_tdoa(const TdoaMeasurement& m, uint32_t t_us) {
   if (config_.predict_before_update) flush_imu();
   // Gated on the raw innovation, then Huber-weighted (Ekf::fuse).
   const ScalarMeasurement s = with_range_bias(tdoa_model(state(), m), ekf_, m.id1, m.id0);
+  if (config_.tdoa_outlier_integrator && s.valid &&
+      !tdoa_outliers_.accept(m, s.observation - s.predicted, t_us / 1000u)) {
+    ++status_[static_cast<int>(Source::Tdoa)].rejected_count;
+    return FuseResult::Rejected;
+  }
   return ekf_.fuse(s, config_.tdoa_gate, &status_[static_cast<int>(Source::Tdoa)], t_us, config_.tdoa_huber_k);
 }
 

@@ -8,6 +8,8 @@
 
 #include "core/estimation/ekf/ekf_core.hpp"
 #include "core/estimation/ekf/measurements.hpp"
+#include "core/estimation/ekf/tdoa_outlier_filter.hpp"
+#include "core/estimation/ekf/twr_outlier_filter.hpp"
 
 namespace landloc::est {
 
@@ -58,7 +60,17 @@ struct EstimatorConfig {
   // After this many range rejections in a row the position is taken as lost: its variance is
   // raised back to `reacquire_std_m` so the ranges can pull it back (PX4 ekf2 resets an aiding
   // source whose innovations keep failing; a gated filter otherwise stays wrong for ever).
-  uint32_t range_rejections_before_reset = 40;
+  uint32_t range_rejections_before_reset = 40;  // 0: never
+  // Add the curvature of ‖p − a‖ over the position uncertainty to a range's noise (add_range).
+  // The stock estimator does not (false).
+  bool range_curvature_noise = true;
+  // The stock deck drivers' outlier rules in front of the filter (estimator_profile.hpp):
+  // TWR, the Loco deck's 32-sample 4σ rule per anchor (twr_outlier_filter.hpp); TDoA, the
+  // integrator filter (tdoa_outlier_filter.hpp). A dropped measurement counts as rejected.
+  bool twr_outlier_history = false;
+  bool tdoa_outlier_integrator = false;
+  // false: the ground model always, whatever set_flying() says (the stock general-purpose build).
+  bool use_flying_model = true;
   float reacquire_std_m = 2.0f;
   BiasStateConfig bias{};
 };
@@ -129,6 +141,8 @@ class Estimator {
   uint32_t predictions_ = 0;
   uint32_t range_rejections_in_a_row_ = 0;
   uint32_t position_resets_ = 0;
+  TwrOutlierFilter twr_outliers_;
+  TdoaOutlierFilter tdoa_outliers_;
 };
 
 }  // namespace landloc::est
