@@ -88,6 +88,7 @@ struct ReplayFeatures {
   bool tof_from_tag = false;  // add the tag's lever arm to the ToF readings
   std::string profile = "landloc";  // est::EstimatorProfile by name
   bool flying_from_tof = false;  // the flying state from the ToF height (logs without sys.isFlying)
+  bool keep_partial = false;  // a log cut short: replay the intact prefix with a warning
   double range_bias_prior_m = eval::kLpsTwrOffsetM;  // prior mean of every range bias (calibrated elsewhere)
   double range_bias_std_m = est::BiasStateConfig{}.range_std_m;
   double range_bias_walk = est::BiasStateConfig{}.range_random_walk;
@@ -122,14 +123,28 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
     cfg.tag_offset_m = {x, y, z};
   }
   cfg.init_from_truth = init_from_truth;
-  const auto read = io::read_usd_log_file(log_path);
-  if (!read.ok()) return fail(log_path + ": " + read.error.message);
+  io::ReadOptions read_options;
+  read_options.keep_partial = features.keep_partial;
+  const auto read = io::read_usd_log_file(log_path, read_options);
+  if (!read.ok() && (!features.keep_partial || read.log.record_count() == 0)) {
+    return fail(log_path + ": " + read.error.message +
+                (features.keep_partial ? " (nothing intact to replay)" : " (--keep-partial replays the intact prefix)"));
+  }
+  if (!read.ok()) {
+    std::fprintf(stderr, "landloc: WARNING: %s: %s; replaying the %zu intact records before it\n", log_path.c_str(),
+                 read.error.message.c_str(), read.log.record_count());
+  }
   const eval::ReplayResult r = eval::replay_log(read.log, cfg);
   if (!r.error.empty()) return fail(log_path + ": " + r.error);
   nlohmann::json j;
   j["log"] = log_path;
   j["mode"] = r.mode;
   j["profile"] = est::to_string(cfg.profile);
+  if (!read.ok()) {  // --keep-partial on a damaged log: where it was cut and what was kept
+    j["truncated"] = {{"error", read.error.message}, {"records_kept", read.log.record_count()}};
+  } else {
+    j["truncated"] = nullptr;
+  }
   j["init_from_truth"] = init_from_truth;
   j["features"] = {{"accel_bias", features.accel_bias},
                    {"range_bias", features.range_bias},
@@ -353,6 +368,8 @@ int main(int argc, char** argv) {
   replay->add_option("--range-bias-walk", features.range_bias_walk, "random walk of each range bias, m per sqrt(s)");
   replay->add_flag("--tof-lever-arm", features.tof_from_tag,
                    "add the tag antenna's height above the body origin (--tag-offset z) to each ToF reading");
+  replay->add_flag("--keep-partial", features.keep_partial,
+                   "a log cut short or damaged: replay the records before the damage, with a warning (summary.json: truncated)");
   replay->add_flag("--flying-from-tof", features.flying_from_tof,
                    "switch the motion model on a flying state read from the ToF height (for logs without one)");
   replay->add_flag("--full-accel", features.full_accel, "full-accelerometer motion model instead of the thrust-axis one");
