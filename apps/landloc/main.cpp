@@ -87,6 +87,9 @@ struct ReplayFeatures {
   bool full_accel = false;  // full-accelerometer motion model instead of the thrust-axis one
   bool drop_unknown_anchors = false;  // replay without the measurements to anchors the CSV lacks
   bool tof_from_tag = false;  // add the tag's lever arm to the ToF readings
+  std::string profile = "landloc";  // est::EstimatorProfile by name
+  bool flying_from_tof = false;  // the flying state from the ToF height (logs without sys.isFlying)
+  bool keep_partial = false;  // a log cut short: replay the intact prefix with a warning
   double range_bias_prior_m = eval::kLpsTwrOffsetM;  // prior mean of every range bias (calibrated elsewhere)
   double range_bias_std_m = est::BiasStateConfig{}.range_std_m;
   double range_bias_walk = est::BiasStateConfig{}.range_random_walk;
@@ -95,12 +98,19 @@ struct ReplayFeatures {
 int replay_command(const std::string& log_path, const std::string& anchors_path, const std::string& tag_offset,
                    bool init_from_truth, const ReplayFeatures& features, const std::string& out_dir, bool figures) {
   eval::ReplayConfig cfg;
+  est::EstimatorProfile profile = est::EstimatorProfile::Landloc;
+  if (!est::parse_estimator_profile(features.profile.c_str(), &profile)) {
+    return fail("--profile: unknown profile '" + features.profile +
+                "' (landloc, crazyflie-stock, crazyflie-general-purpose)");
+  }
+  cfg.use_profile(profile);
   cfg.estimator.bias.accel = features.accel_bias;
   cfg.estimator.bias.range = features.range_bias;
   cfg.estimator.bias.range_prior_m = static_cast<float>(features.range_bias_prior_m);
   cfg.estimator.bias.range_std_m = static_cast<float>(features.range_bias_std_m);
   cfg.estimator.bias.range_random_walk = static_cast<float>(features.range_bias_walk);
   if (features.full_accel) cfg.use_full_accelerometer();
+  if (features.flying_from_tof) cfg.flying = eval::ReplayConfig::Flying::FromTof;
   cfg.tof_from_tag = features.tof_from_tag;
   cfg.drop_unknown_anchors = features.drop_unknown_anchors;
   std::string error;
@@ -114,13 +124,28 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
     cfg.tag_offset_m = {x, y, z};
   }
   cfg.init_from_truth = init_from_truth;
-  const auto read = io::read_usd_log_file(log_path);
-  if (!read.ok()) return fail(log_path + ": " + read.error.message);
+  io::ReadOptions read_options;
+  read_options.keep_partial = features.keep_partial;
+  const auto read = io::read_usd_log_file(log_path, read_options);
+  if (!read.ok() && (!features.keep_partial || read.log.record_count() == 0)) {
+    return fail(log_path + ": " + read.error.message +
+                (features.keep_partial ? " (nothing intact to replay)" : " (--keep-partial replays the intact prefix)"));
+  }
+  if (!read.ok()) {
+    std::fprintf(stderr, "landloc: WARNING: %s: %s; replaying the %zu intact records before it\n", log_path.c_str(),
+                 read.error.message.c_str(), read.log.record_count());
+  }
   const eval::ReplayResult r = eval::replay_log(read.log, cfg);
   if (!r.error.empty()) return fail(log_path + ": " + r.error);
   nlohmann::json j;
   j["log"] = log_path;
   j["mode"] = r.mode;
+  j["profile"] = est::to_string(cfg.profile);
+  if (!read.ok()) {  // --keep-partial on a damaged log: where it was cut and what was kept
+    j["truncated"] = {{"error", read.error.message}, {"records_kept", read.log.record_count()}};
+  } else {
+    j["truncated"] = nullptr;
+  }
   j["init_from_truth"] = init_from_truth;
   j["features"] = {{"accel_bias", features.accel_bias},
                    {"range_bias", features.range_bias},
@@ -128,11 +153,18 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
                    {"range_bias_std_m", features.range_bias ? nlohmann::json(features.range_bias_std_m) : nlohmann::json()},
                    {"range_bias_walk_m_per_sqrt_s", features.range_bias ? nlohmann::json(features.range_bias_walk) : nlohmann::json()},
                    {"tof_from_tag", features.tof_from_tag},
-                   {"motion_model", cfg.flying == eval::ReplayConfig::Flying::Never ? "full_accelerometer"
+                   {"motion_model", cfg.flying == eval::ReplayConfig::Flying::Never || !cfg.estimator.use_flying_model ? "full_accelerometer"
                                   : r.flying_from_log                           ? "the log's flying state"
+                                  : cfg.flying == eval::ReplayConfig::Flying::FromTof ? "flying state from the ToF height"
                                                                                 : "thrust_axis"}};
   if (features.accel_bias) {
     j["estimated_bias"]["accel_mps2"] = {r.accel_bias_mps2.x(), r.accel_bias_mps2.y(), r.accel_bias_mps2.z()};
+  }
+  if (cfg.flying == eval::ReplayConfig::Flying::FromTof) {
+    // The changes the ToF height gave, [log time s, flying].
+    j["flying_from_tof"] = nlohmann::json::array();
+    const uint64_t t0 = read.log.record_count() > 0 && !r.flying_from_tof.empty() ? r.flying_from_tof.front().t_us : 0;
+    for (const auto& c : r.flying_from_tof) j["flying_from_tof"].push_back({static_cast<double>(c.t_us - t0) * 1e-6, c.flying});
   }
   for (const auto& [id, b] : r.range_bias_m) j["estimated_bias"]["range_m"][std::to_string(id)] = b;
   for (const auto& [id, p] : cfg.anchors) j["anchors_m"][std::to_string(id)] = {p.x(), p.y(), p.z()};  // for `view`
@@ -340,6 +372,8 @@ int main(int argc, char** argv) {
   replay->add_option("--tag-offset", tag_offset, "tag antenna in the body frame, x,y,z (m)");
   replay->add_flag("--init-from-truth", init_from_truth, "start the EKF at the first mocap pose");
   ReplayFeatures features;
+  replay->add_option("--profile", features.profile,
+                     "estimator profile: landloc (default), crazyflie-stock, crazyflie-general-purpose");
   replay->add_flag("--accel-bias", features.accel_bias, "estimate an accelerometer bias (z only with the thrust-axis model)");
   replay->add_flag("--range-bias", features.range_bias, "estimate a range bias per anchor (TWR: +b, TDoA: +b1 - b0)");
   replay->add_option("--range-bias-prior", features.range_bias_prior_m,
@@ -348,6 +382,10 @@ int main(int argc, char** argv) {
   replay->add_option("--range-bias-walk", features.range_bias_walk, "random walk of each range bias, m per sqrt(s)");
   replay->add_flag("--tof-lever-arm", features.tof_from_tag,
                    "add the tag antenna's height above the body origin (--tag-offset z) to each ToF reading");
+  replay->add_flag("--keep-partial", features.keep_partial,
+                   "a log cut short or damaged: replay the records before the damage, with a warning (summary.json: truncated)");
+  replay->add_flag("--flying-from-tof", features.flying_from_tof,
+                   "switch the motion model on a flying state read from the ToF height (for logs without one)");
   replay->add_flag("--full-accel", features.full_accel, "full-accelerometer motion model instead of the thrust-axis one");
   replay->add_flag("--drop-unknown-anchors", features.drop_unknown_anchors,
                    "replay without the measurements to anchor ids the anchors file lacks (default: name them, exit 2)");
