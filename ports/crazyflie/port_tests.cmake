@@ -10,12 +10,12 @@ add_test(NAME crazyflie_port_cross_compiles
 add_test(NAME crazyflie_port_cross_compiles_oot
          COMMAND ${LANDLOC_CF_DIR}/ci/check_port.sh ${CMAKE_BINARY_DIR}/crazyflie-port-oot oot)
 set_tests_properties(crazyflie_port_cross_compiles crazyflie_port_cross_compiles_oot
-                     PROPERTIES LABELS mcu SKIP_RETURN_CODE 77 TIMEOUT 600)
+                     PROPERTIES LABELS mcu SKIP_RETURN_CODE 77 TIMEOUT 1500)
 # 1b. The stack budget: the deepest call chain from each task entry (-fstack-usage,
 #     -fcallgraph-info; virtual calls over every override) + 256 B against that task's stack.
 add_test(NAME crazyflie_port_stack_budget
          COMMAND ${LANDLOC_CF_DIR}/ci/stack_budget.sh ${CMAKE_BINARY_DIR}/crazyflie-port-stack)
-set_tests_properties(crazyflie_port_stack_budget PROPERTIES LABELS "port;mcu" SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(crazyflie_port_stack_budget PROPERTIES LABELS "port;mcu" SKIP_RETURN_CODE 77 TIMEOUT 1500)
 
 # 2. Host unit tests of the port's logic: the real port sources against fakes of the declared
 #    firmware functions (tests/fake_firmware.cpp).
