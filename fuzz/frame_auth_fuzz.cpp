@@ -4,7 +4,9 @@
 // + trailer + 2 FCS bytes), opened by a receiver that holds the fuzz key (the seeds,
 // fuzz/corpus/frame_auth, are sealed with it).
 //   mode bit 0: open the frame twice (a replay);  bit 1: then open a copy with the byte at the
-//   flip position (within the signed bytes) XORed with the mask.
+//   flip position (within the signed bytes) XORed with the mask;  bit 2: the same again through
+//   the beacon path (core/swarm/beacon/beacon_auth.hpp: open_encoded, then decode_beacon) on a
+//   second receiver.
 // Properties checked besides "no crash, no UB" (each traps on violation):
 // - An accepted frame is either a plain frame of an untrusted type, decoded as decode_frame
 //   decodes it, or a flagged frame of a trusted type whose tag an independent AES-CMAC confirms,
@@ -13,12 +15,16 @@
 // - A copy with any flipped bit of the signed bytes is never accepted as authenticated (it may
 //   pass only as a plain frame of an untrusted type, as anyone may send).
 // - Every rejection is counted under exactly one reason.
+// - Beacon path: an accepted beacon was flagged (type 0x88), its tag confirms, and it is what
+//   decode_beacon reads from the frame with the flag cleared and the trailer removed; the same
+//   replay and flip properties hold.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <vector>
 
 #include "core/security/cmac.hpp"
+#include "core/swarm/beacon/beacon_auth.hpp"
 #include "core/uwb/frame_auth.hpp"
 
 namespace {
@@ -61,6 +67,29 @@ uwb::OpenResult open_checked(uwb::FrameAuth& rx, const uint8_t* data, size_t siz
   return r;
 }
 
+swarm::BeaconOpen open_beacon_checked(uwb::FrameAuth& rx, const uint8_t* data, size_t size) {
+  const uint32_t before = rx.counters().total_rejected();
+  swarm::Beacon b;
+  uint8_t src = 0;
+  const swarm::BeaconOpen r = swarm::open_beacon(&rx, data, size, &src, &b);
+  const uint32_t after = rx.counters().total_rejected();
+  check(after == before + (r == swarm::BeaconOpen::Rejected ? 1u : 0u));
+  if (r != swarm::BeaconOpen::Ok) return r;
+  check(size >= uwb::kMinFrameLength + uwb::kAuthTrailerLength && data[3] == (swarm::kBeaconFrameType | uwb::kAuthFlag));
+  security::Cmac cmac;
+  cmac.set_key(kFuzzKey);
+  const size_t signed_length = size - uwb::kFcsLength - uwb::kTagLength;
+  check(cmac.verify(data, signed_length, data + signed_length, uwb::kTagLength));
+  std::vector<uint8_t> plain(data, data + size - uwb::kAuthTrailerLength);
+  plain[3] = swarm::kBeaconFrameType;
+  swarm::Beacon expect;
+  uint8_t expect_src = 0;
+  check(swarm::decode_beacon(plain.data(), plain.size(), &expect_src, &expect) == swarm::BeaconDecodeStatus::Ok);
+  check(expect_src == src && expect.seq == b.seq && expect.tx_timestamp == b.tx_timestamp &&
+        expect.entry_count == b.entry_count && std::memcmp(expect.position_mm, b.position_mm, sizeof b.position_mm) == 0);
+  return r;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* input, size_t size) {
@@ -84,6 +113,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* input, size_t size) {
     altered[at] = static_cast<uint8_t>(altered[at] ^ flip_mask);
     const uwb::OpenResult r = open_checked(rx, altered.data(), altered.size(), &f);
     if (authenticated_ok && r.status == uwb::OpenStatus::Ok) check((altered[3] & uwb::kAuthFlag) == 0);
+  }
+  if (mode & 4) {
+    uwb::FrameAuth brx;
+    brx.set_key(kFuzzKey, 0);
+    const bool beacon_ok = open_beacon_checked(brx, frame.data(), frame.size()) == swarm::BeaconOpen::Ok;
+    if (mode & 1) {
+      const swarm::BeaconOpen again = open_beacon_checked(brx, frame.data(), frame.size());
+      if (beacon_ok) check(again == swarm::BeaconOpen::Rejected);
+    }
+    if ((mode & 2) && frame.size() > uwb::kFcsLength && flip_mask != 0) {
+      std::vector<uint8_t> altered = frame;
+      const size_t at = flip_at % (altered.size() - uwb::kFcsLength);
+      altered[at] = static_cast<uint8_t>(altered[at] ^ flip_mask);
+      const swarm::BeaconOpen r = open_beacon_checked(brx, altered.data(), altered.size());
+      if (beacon_ok) check(r != swarm::BeaconOpen::Ok);
+    }
   }
   return 0;
 }

@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/swarm/beacon/beacon_auth.hpp"
 #include "core/swarm/swarm_messages.hpp"
 #include "core/uwb/frame.hpp"
 #include "core/uwb/frame_auth.hpp"
@@ -144,6 +145,26 @@ Seeds frame_auth_seeds() {
   r.sequence = 9;
   uwb::encode_response(r, &response);
   s.emplace_back("gen_response_plain.bin", sealed(response, 1, 0, 0));
+  // Beacons (mode bit 2: the beacon path), a 4-AD beacon sealed and plain.
+  swarm::Beacon beacon;
+  beacon.seq = 17;
+  beacon.tx_timestamp = 0xFFFFFFF000ull;
+  beacon.position_mm[0] = -2000;
+  beacon.position_mm[1] = 2000;
+  beacon.position_mm[2] = 30;
+  beacon.entry_count = 3;
+  for (uint8_t i = 0; i < 3; ++i) beacon.entries[i] = {static_cast<uint8_t>(i + 1), 16, 0x123456789Aull + i};
+  const auto beacon_seed = [&](uwb::FrameAuth* auth, uint8_t mode, uint8_t at, uint8_t mask) {
+    Bytes b(uwb::kMaxFrameLength, 0);
+    const size_t n = swarm::encode_sealed_beacon(beacon, 0, auth, b.data(), b.size());
+    if (n == 0) std::abort();
+    b.resize(n + uwb::kFcsLength);
+    b.insert(b.begin(), {mode, at, mask});
+    return b;
+  };
+  s.emplace_back("gen_beacon_sealed.bin", beacon_seed(&tx, 5, 0, 0));
+  s.emplace_back("gen_beacon_sealed_flipped.bin", beacon_seed(&tx, 6, 9, 0x01));
+  s.emplace_back("gen_beacon_plain.bin", beacon_seed(nullptr, 4, 0, 0));
   return s;
 }
 

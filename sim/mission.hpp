@@ -63,6 +63,24 @@ struct SecurityOutcome {
   AttackerCounters attacker{};
   bool attacker_active = false;
   bool rebooted = false;
+  // Sums the counts of another mission (landloc faults: over repetitions); the flags are or-ed.
+  SecurityOutcome& operator+=(const SecurityOutcome& o) {
+    enabled = enabled || o.enabled;
+    sealed += o.sealed;
+    accepted += o.accepted;
+    for (size_t r = 0; r < uwb::kAuthRejectCount; ++r) rejected[r] += o.rejected[r];
+    false_rejections += o.false_rejections;
+    attacker_accepted += o.attacker_accepted;
+    attacker_rejected += o.attacker_rejected;
+    attacker_taken += o.attacker_taken;
+    forgeries_taken += o.forgeries_taken;
+    untrusted_forgeries_taken += o.untrusted_forgeries_taken;
+    replays_accepted += o.replays_accepted;
+    attacker += o.attacker;
+    attacker_active = attacker_active || o.attacker_active;
+    rebooted = rebooted || o.rebooted;
+    return *this;
+  }
 };
 
 struct MissionConfig {

@@ -17,7 +17,8 @@ void TdoaRanging::add_anchor(int i, UwbDevice* device, const Eigen::Vector3d& an
   const Eigen::Vector3f p = announced.cast<float>();
   anchors_[i]->set_position(p.data());
   devices_[i] = device;
-  device->set_handler(anchors_[i].get());
+  anchors_[i]->set_auth(device->auth());  // security: beacons sealed and verified (nullptr: off)
+  device->set_handler(anchors_[i].get(), &anchors_[i]->counters().beacons_used);
 }
 
 void TdoaRanging::start_anchors() {
@@ -34,7 +35,8 @@ void TdoaRanging::listen(Drone& md) {
   listeners_.push_back(std::make_unique<Listener>(md, c));
   Listener& l = *listeners_.back();
   l.role.set_sink(&l);
-  md.uwb()->set_handler(&l.role);
+  l.role.set_auth(md.uwb()->auth());
+  md.uwb()->set_handler(&l.role, &l.role.counters().beacons_used);
   md.uwb()->arm_timeout(l.role.start(md.uwb()->radio()));
 }
 

@@ -118,22 +118,7 @@ int faults_command(const FaultsOptions& o) {
       const sim::SecurityOutcome& x = out[i * per_case + rest].security;
       if (!has_security_report(x)) continue;
       any_security = true;
-      sec.enabled = x.enabled;
-      sec.attacker_active = sec.attacker_active || x.attacker_active;
-      sec.sealed += x.sealed;
-      sec.accepted += x.accepted;
-      for (size_t q = 0; q < uwb::kAuthRejectCount; ++q) sec.rejected[q] += x.rejected[q];
-      sec.false_rejections += x.false_rejections;
-      sec.attacker_accepted += x.attacker_accepted;
-      sec.attacker_rejected += x.attacker_rejected;
-      sec.attacker_taken += x.attacker_taken;
-      sec.forgeries_taken += x.forgeries_taken;
-      sec.untrusted_forgeries_taken += x.untrusted_forgeries_taken;
-      sec.attacker.finals_sent += x.attacker.finals_sent;
-      sec.replays_accepted += x.replays_accepted;
-      sec.rebooted = sec.rebooted || x.rebooted;
-      sec.attacker.recorded += x.attacker.recorded;
-      for (int q = 0; q < sim::kAttackKindCount; ++q) sec.attacker.sent[q] += x.attacker.sent[q];
+      sec += x;
     }
     if (sec.attacker_active) std::printf("    %s\n", security_line(sec).c_str());
     rows.push_back({{"fault", cases[i].name},

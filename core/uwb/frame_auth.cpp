@@ -59,7 +59,14 @@ size_t FrameAuth::seal(const Frame& frame, uint8_t* out, size_t capacity) {
   if (!is_trusted_frame_type(frame.type)) return encode_frame(frame, out, capacity);
   if (!has_key() || frame.payload_length > kMaxAuthPayloadLength) return 0;
   const size_t n = encode_frame(frame, out, capacity);
-  if (n == 0 || capacity < n + kAuthTrailerLength) return 0;
+  return n == 0 ? 0 : seal_encoded(out, n, capacity);
+}
+
+size_t FrameAuth::seal_encoded(uint8_t* out, size_t n, size_t capacity) {
+  if (!has_key() || out == nullptr || n < kHeaderLength || n + kAuthTrailerLength + kFcsLength > kMaxFrameLength ||
+      capacity < n + kAuthTrailerLength) {
+    return 0;
+  }
   out[3] = static_cast<uint8_t>(out[3] | kAuthFlag);
   out[n] = epoch_;
   out[n + 1] = static_cast<uint8_t>(counter_);
@@ -69,7 +76,8 @@ size_t FrameAuth::seal(const Frame& frame, uint8_t* out, size_t capacity) {
   cmac_.compute(out, n + kFreshnessLength, tag);
   for (size_t i = 0; i < kTagLength; ++i) out[n + kFreshnessLength + i] = tag[i];
   // The 24-bit counter runs out after 2^24 sealed frames — ≈ 56 h for an AD polling 4 MDs (one
-  // sealed poll per 12 ms, paper §IV) — then the sender moves to the next epoch.
+  // sealed poll per 12 ms, paper §IV), ≈ 46 h for a beaconing AD (100 Hz) — then the sender
+  // moves to the next epoch.
   if (counter_ == kMaxCounter) {
     counter_ = 0;
     epoch_ = static_cast<uint8_t>(epoch_ + 1);
@@ -86,6 +94,37 @@ OpenResult FrameAuth::reject(AuthReject reason) {
   r.status = OpenStatus::Rejected;
   r.reject = reason;
   return r;
+}
+
+OpenResult FrameAuth::verify(const uint8_t* data, size_t frame_length, size_t* body_length) {
+  const size_t body = frame_length - kFcsLength;  // header + payload + trailer
+  if (body < kHeaderLength + kAuthTrailerLength) return reject(AuthReject::Truncated);
+  if (!has_key()) return reject(AuthReject::BadMac);
+  const uint8_t src = data[1];
+  if (!bit(admitted_, src)) return reject(AuthReject::UnknownSender);
+  const size_t signed_length = body - kTagLength;
+  if (!cmac_.verify(data, signed_length, data + signed_length, kTagLength)) return reject(AuthReject::BadMac);
+  const size_t f = signed_length - kFreshnessLength;
+  const uint8_t epoch = data[f];
+  const uint32_t counter = static_cast<uint32_t>(data[f + 1]) | (static_cast<uint32_t>(data[f + 2]) << 8) |
+                           (static_cast<uint32_t>(data[f + 3]) << 16);
+  if (bit(known_, src)) {
+    const uint8_t last_epoch = static_cast<uint8_t>(last_[src] >> 24);
+    const uint32_t last_counter = last_[src] & kMaxCounter;
+    // Epochs compare as serial numbers (RFC 1982): up to 127 reboots ahead is newer. Within an
+    // epoch the counter must exceed the last accepted one: strictly monotonic, no window. One
+    // DW1000 sends one frame at a time and the air does not reorder them, so a genuine frame
+    // never arrives after a later one of its sender; a lower counter is always a replay, also of
+    // a frame this receiver never got (FrameAuth.MissedFrameReplayedLaterIsAReplay).
+    const uint8_t ahead = static_cast<uint8_t>(epoch - last_epoch);
+    if (ahead == 0 && counter <= last_counter) return reject(AuthReject::Replay);
+    if (ahead >= 128) return reject(AuthReject::StaleEpoch);
+  }
+  set_bit(known_, src, true);
+  last_[src] = (static_cast<uint32_t>(epoch) << 24) | counter;
+  *body_length = f;
+  ++counters_.accepted;
+  return OpenResult{};
 }
 
 OpenResult FrameAuth::open(const uint8_t* data, size_t frame_length, Frame* out) {
@@ -114,34 +153,38 @@ OpenResult FrameAuth::open(const uint8_t* data, size_t frame_length, Frame* out)
   }
   // A flagged frame of an untrusted type is not ours to accept either: nobody sends one.
   if (!is_trusted_frame_type(static_cast<FrameType>(type))) return reject(AuthReject::BadMac);
-  const size_t body = frame_length - kFcsLength;  // header + payload + trailer
-  if (body < kHeaderLength + kAuthTrailerLength) return reject(AuthReject::Truncated);
-  if (!has_key()) return reject(AuthReject::BadMac);
-  const uint8_t src = data[1];
-  if (!bit(admitted_, src)) return reject(AuthReject::UnknownSender);
-  const size_t signed_length = body - kTagLength;
-  if (!cmac_.verify(data, signed_length, data + signed_length, kTagLength)) return reject(AuthReject::BadMac);
-  const size_t f = signed_length - kFreshnessLength;
-  const uint8_t epoch = data[f];
-  const uint32_t counter = static_cast<uint32_t>(data[f + 1]) | (static_cast<uint32_t>(data[f + 2]) << 8) |
-                           (static_cast<uint32_t>(data[f + 3]) << 16);
-  if (bit(known_, src)) {
-    const uint8_t last_epoch = static_cast<uint8_t>(last_[src] >> 24);
-    const uint32_t last_counter = last_[src] & kMaxCounter;
-    // Epochs compare as serial numbers (RFC 1982): up to 127 reboots ahead is newer.
-    const uint8_t ahead = static_cast<uint8_t>(epoch - last_epoch);
-    if (ahead == 0 && counter <= last_counter) return reject(AuthReject::Replay);
-    if (ahead >= 128) return reject(AuthReject::StaleEpoch);
-  }
-  set_bit(known_, src, true);
-  last_[src] = (static_cast<uint32_t>(epoch) << 24) | counter;
-  out->src = src;
+  size_t f = 0;
+  result = verify(data, frame_length, &f);
+  if (result.status != OpenStatus::Ok) return result;
+  out->src = data[1];
   out->dst = data[2];
   out->type = static_cast<FrameType>(type);
   const size_t n = f - kHeaderLength;
   out->payload_length = static_cast<uint8_t>(n);
   for (size_t i = 0; i < n; ++i) out->payload[i] = data[kHeaderLength + i];
-  ++counters_.accepted;
+  return result;
+}
+
+OpenResult FrameAuth::open_encoded(const uint8_t* data, size_t frame_length, uint8_t* plain, size_t* plain_length) {
+  OpenResult result;
+  if (data == nullptr || plain == nullptr || plain_length == nullptr || frame_length < kMinFrameLength ||
+      frame_length > kMaxFrameLength || data[0] != kControlByte) {
+    result.status = OpenStatus::DecodeError;
+    result.decode = data == nullptr || plain == nullptr || plain_length == nullptr ? DecodeStatus::NullInput
+                    : frame_length < kMinFrameLength                              ? DecodeStatus::TooShort
+                    : frame_length > kMaxFrameLength                              ? DecodeStatus::TooLong
+                                                                                  : DecodeStatus::BadControlByte;
+    return result;
+  }
+  if ((data[3] & kAuthFlag) == 0) return reject(AuthReject::MissingTag);
+  size_t body = 0;
+  result = verify(data, frame_length, &body);
+  if (result.status != OpenStatus::Ok) return result;
+  for (size_t i = 0; i < body; ++i) plain[i] = data[i];
+  plain[3] = static_cast<uint8_t>(plain[3] & ~kAuthFlag);
+  plain[body] = data[frame_length - 2];  // the FCS, as the radio delivered it
+  plain[body + 1] = data[frame_length - 1];
+  *plain_length = body + kFcsLength;
   return result;
 }
 

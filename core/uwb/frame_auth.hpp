@@ -104,11 +104,23 @@ class FrameAuth {
   // the bytes written (no FCS), 0 when it does not fit (a trusted payload holds at most 109
   // bytes) or no key is set for a trusted frame.
   size_t seal(const Frame& frame, uint8_t* out, size_t capacity);
+  // The same for a frame already encoded in `frame` (header + payload, `length` bytes, no FCS)
+  // whose content the caller trusts although its type is not a FrameType (the beacons of
+  // core/swarm/beacon/, type 0x08, which never pass through a Node): flags the type byte and
+  // appends the trailer in place. Returns the new length, 0 when no key is set or the trailer
+  // does not fit in `capacity` or in the 127-byte frame.
+  size_t seal_encoded(uint8_t* frame, size_t length, size_t capacity);
 
   // Decode a received frame (`frame_length` with FCS). Plain frames of untrusted types decode as
   // decode_frame() does; a trusted type is accepted only authenticated, fresh, from an admitted
   // sender. Each rejection is counted.
   OpenResult open(const uint8_t* data, size_t frame_length, Frame* out);
+  // For the callers of seal_encoded: `data` (`frame_length` with FCS) is a frame of a type the
+  // caller trusts, so it must be flagged, authenticated, fresh, from an admitted sender (an
+  // unflagged one is MissingTag). On Ok, `plain` (≥ frame_length bytes) receives the frame as
+  // if it had been sent plain — type byte unflagged, trailer removed, the FCS bytes kept — and
+  // `plain_length` its length with FCS, ready for that type's own decoder.
+  OpenResult open_encoded(const uint8_t* data, size_t frame_length, uint8_t* plain, size_t* plain_length);
 
   // Forget every sender's last counter (e.g. after this node rebooted: it takes the next frame
   // of each sender as its start).
@@ -118,6 +130,10 @@ class FrameAuth {
 
  private:
   OpenResult reject(AuthReject reason);
+  // The checks of a flagged frame after its header: trailer length, sender, tag, freshness
+  // (accepting it updates the sender's last counter). On Ok, `body_length` is the length of
+  // header + payload (the frame without trailer and FCS).
+  OpenResult verify(const uint8_t* data, size_t frame_length, size_t* body_length);
 
   security::Cmac cmac_;
   uint8_t epoch_ = 0;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/swarm/swarm_messages.hpp"
+#include "core/uwb/device_time.hpp"
 #include "core/uwb/ranging/twr_payloads.hpp"
 
 namespace landloc::sim {
@@ -69,7 +70,9 @@ void Attacker::on_arrival_end(const std::shared_ptr<const Arrival>& arrival) {
     return;
   }
   const uint8_t type = static_cast<uint8_t>(t.bytes[3] & ~uwb::kAuthFlag);
-  if (!uwb::is_known_frame_type(type) || !uwb::is_trusted_frame_type(static_cast<uwb::FrameType>(type))) return;
+  const bool beacon = config_.beacons && type == swarm::kBeaconFrameType;
+  if (beacon) hear_beacon(*arrival);
+  if (!beacon && (!uwb::is_known_frame_type(type) || !uwb::is_trusted_frame_type(static_cast<uwb::FrameType>(type)))) return;
   // The first kArchived frames stay (slots kRecent…); later ones cycle through the ring.
   const size_t slot = counters_.recorded < kArchived ? kRecent + counters_.recorded : record_next_;
   recorded_[slot] = t.bytes;
@@ -103,6 +106,10 @@ size_t Attacker::forge(AttackKind kind, uint8_t* out) {
       return n;
     }
     case AttackKind::ForgeCoordinates: {
+      if (config_.beacons) {  // sent after the next beacon heard (send_forged_beacon)
+        beacon_forgery_due_ = true;
+        return 0;
+      }
       f.src = static_cast<uint8_t>(rng_.next_u64() % anchors);
       const uint8_t mds = config_.mission_drones == 0 ? 1 : config_.mission_drones;
       f.dst = static_cast<uint8_t>(config_.first_md_id + rng_.next_u64() % mds);
@@ -146,7 +153,74 @@ size_t Attacker::forge(AttackKind kind, uint8_t* out) {
 namespace {
 // The attacker's own ideal clock, in DW1000 ticks (REFERENCE.md §3: 128 · 499.2 MHz).
 uint32_t ticks32(SimTime t) { return static_cast<uint32_t>(static_cast<uint64_t>(std::llround(to_seconds(t) * 63.8976e9))); }
+constexpr double kLightMps = 299792458.0;
 }  // namespace
+
+void Attacker::hear_beacon(const Arrival& arrival) {
+  // It knows the format: a sealed beacon is the plain one with the flag and a 12-byte trailer.
+  const Transmission& t = *arrival.tx;
+  uint8_t plain[uwb::kMaxFrameLength] = {};
+  size_t n = t.frame_length;
+  for (size_t i = 0; i < n; ++i) plain[i] = t.bytes[i];
+  if (plain[3] & uwb::kAuthFlag) {
+    if (n < uwb::kMinFrameLength + uwb::kAuthTrailerLength) return;
+    plain[3] = static_cast<uint8_t>(plain[3] & ~uwb::kAuthFlag);
+    n -= uwb::kAuthTrailerLength;
+  }
+  uint8_t src = 0;
+  swarm::Beacon b;
+  if (swarm::decode_beacon(plain, n, &src, &b) != swarm::BeaconDecodeStatus::Ok || src >= heard_.size()) return;
+  heard_[src] = {true, b, arrival.rmarker};
+  const uint8_t last = config_.anchors == 0 ? 0 : static_cast<uint8_t>(config_.anchors - 1);
+  if (!beacon_forgery_due_ || src != last) return;
+  beacon_forgery_due_ = false;
+  // After the burst's last beacon every receiver stays on to the end of its slot (beacon_listener,
+  // beacon_anchor: the whole slot is kept); 170 µs after that beacon's end they have all re-armed
+  // (≤ 150 µs of software latency), and its forgery (≈ 200 µs on air) ends before they turn off.
+  queue_.schedule_at(arrival.end + from_microseconds(170), [this, src] { send_forged_beacon(src); });
+}
+
+void Attacker::send_forged_beacon(uint8_t a) {
+  const uint8_t anchors = config_.anchors == 0 ? 1 : config_.anchors;
+  uint8_t candidates[swarm::kMaxBeaconAnchors];
+  int count = 0;
+  for (uint8_t id = 0; id < anchors && id < heard_.size(); ++id) {
+    if (id != a && heard_[id].valid) candidates[count++] = id;
+  }
+  if (count == 0) return;
+  const uint8_t b = candidates[rng_.next_u64() % static_cast<uint64_t>(count)];
+  const HeardBeacon& hb = heard_[b];
+  const HeardBeacon& ha = heard_[a];
+  swarm::Beacon f;
+  f.seq = static_cast<uint8_t>(hb.beacon.seq + 1);
+  const Eigen::Vector3d fake(3.0 + static_cast<double>(rng_.next_u64() % 1000) * 1e-3, -3.0, 0.0);
+  for (int k = 0; k < 3; ++k) f.position_mm[k] = static_cast<int16_t>(std::lround(fake[k] * 1000.0));
+  float a_m[3];
+  swarm::position_from_mm(ha.beacon.position_mm, a_m);
+  const Eigen::Vector3d pa(a_m[0], a_m[1], a_m[2]);
+  // Its frame's length is known before it is built (one entry; + trailer when authenticated).
+  const uint32_t length = static_cast<uint32_t>(uwb::kHeaderLength + swarm::beacon_payload_length(1) +
+                                                (config_.authenticated ? uwb::kAuthTrailerLength : 0) + uwb::kFcsLength);
+  const SimTime start = queue_.now();
+  const SimTime rmarker = start + frame_timing(config_.phy, length).preamble_and_sfd;
+  // B's clock continued from its last beacon on the attacker's (ideal) clock.
+  f.tx_timestamp = uwb::wrap40(hb.beacon.tx_timestamp + static_cast<uint64_t>(std::llround(to_seconds(rmarker - hb.rmarker) * 63.8976e9)));
+  // The MD's TDoA (beacon_tdoa.hpp) comes out as ‖p − X‖ − ‖p − A‖ + ‖X − A‖ + c·δ − ‖B' − A‖ for
+  // the attacker at X; δ makes it ‖c0 − B'‖ − ‖c0 − A‖ at the arena's centre c0.
+  const Eigen::Vector3d x = config_.position, c0(0.0, 0.0, 0.8);
+  const double c_delta_m = (c0 - x).norm() + (x - pa).norm() - (fake - pa).norm() - (c0 - fake).norm();
+  const double delta_b_s = to_seconds(rmarker - ha.rmarker) + c_delta_m / kLightMps;
+  f.entry_count = 1;
+  f.entries[0].peer_id = a;
+  f.entries[0].peer_seq = ha.beacon.seq;
+  f.entries[0].rx_timestamp = uwb::wrap40(f.tx_timestamp - static_cast<uint64_t>(std::llround(delta_b_s * 63.8976e9)));
+  uint8_t bytes[uwb::kMaxFrameLength];
+  size_t n = swarm::encode_beacon(f, b, bytes, sizeof bytes);
+  if (n > 0 && config_.authenticated) n = wrong_key_.seal_encoded(bytes, n, sizeof bytes);
+  if (n == 0) return;
+  send(bytes, n, kAttackerAirKey + static_cast<uint32_t>(AttackKind::ForgeCoordinates), start);
+  ++counters_.sent[static_cast<int>(AttackKind::ForgeCoordinates)];
+}
 
 void Attacker::send(const uint8_t* bytes, size_t n, uint32_t air_key, SimTime start) {
   auto t = std::make_shared<Transmission>();

@@ -10,6 +10,12 @@
 // It knows the frame format, not the key: its forgeries carry a trailer computed with a key of
 // its own (`authenticated`), or none. Its frames go out under kAttackerAirKey + kind, which
 // lets the simulator (never the firmware) tell them from genuine ones.
+// In the beacon mode of `ranging: {mode: tdoa}` (`beacons`) it records the ADs' beacons too and
+// forges beacons in place of coordinate polls: under a real AD's id B, announcing a point 3–4 m
+// off, referencing the beacon of the burst's last AD A it just heard, sent right after it (when
+// every listener's receiver is still on), its timestamps chosen so that the TDoA an MD forms is the one
+// an AD standing at the false point would give at the arena's centre: plausible enough for the
+// EKF's gate, and it re-times the ADs above B when B is below them (beacon_anchor.hpp).
 // A replay of a frame that a receiver never got (lost, collided) before the sender's next frame
 // reached it carries a fresh counter and is accepted: its content is genuine, only late. A
 // counter cannot tell late from fresh without a shared time; see README "Security".
@@ -21,6 +27,7 @@
 
 #include <Eigen/Core>
 
+#include "core/swarm/beacon/beacon_frame.hpp"
 #include "core/uwb/frame_auth.hpp"
 #include "sim/event_queue.hpp"
 #include "sim/random.hpp"
@@ -47,6 +54,7 @@ struct AttackerConfig {
   uint8_t first_md_id = 10;
   uint8_t mission_drones = 4;
   bool authenticated = true;            // forgeries carry a trailer under the attacker's own key
+  bool beacons = false;                 // the swarm beacons (ranging mode tdoa): forge beacons
   PhyConfig phy{};
 };
 
@@ -56,6 +64,13 @@ struct AttackerCounters {
   uint64_t nothing_to_replay = 0;  // a replay was due before anything was recorded
   uint64_t finals_sent = 0;        // a forged poll was answered: the attacker completed the DS-TWR
   uint64_t total_sent() const { return sent[0] + sent[1] + sent[2] + sent[3]; }
+  AttackerCounters& operator+=(const AttackerCounters& o) {
+    for (int k = 0; k < kAttackKindCount; ++k) sent[k] += o.sent[k];
+    recorded += o.recorded;
+    nothing_to_replay += o.nothing_to_replay;
+    finals_sent += o.finals_sent;
+    return *this;
+  }
 };
 
 class Attacker final : public AirReceiver {
@@ -79,6 +94,8 @@ class Attacker final : public AirReceiver {
   size_t forge(AttackKind kind, uint8_t* out);
   void send(const uint8_t* bytes, size_t n, uint32_t air_key, SimTime start);
   void complete_exchange(const Arrival& response);
+  void hear_beacon(const Arrival& arrival);
+  void send_forged_beacon(uint8_t heard_id);
   size_t finish_forgery(const uwb::Frame& frame, uint8_t* out);
 
   EventQueue& queue_;
@@ -103,6 +120,15 @@ class Attacker final : public AirReceiver {
   bool poll_pending_ = false;
   uint8_t poll_src_ = 0, poll_dst_ = 0, poll_sequence_ = 0;
   SimTime poll_rmarker_ = 0;
+  // The latest beacon heard from each AD id (beacon mode), and whether a forged beacon is due
+  // after the next one heard.
+  struct HeardBeacon {
+    bool valid = false;
+    swarm::Beacon beacon;
+    SimTime rmarker = 0;  // at the attacker's antenna
+  };
+  std::array<HeardBeacon, swarm::kMaxBeaconAnchors> heard_{};
+  bool beacon_forgery_due_ = false;
   AttackerCounters counters_{};
 };
 

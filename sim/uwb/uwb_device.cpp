@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "sim/uwb/uwb_device.hpp"
 
+#include "core/swarm/beacon/beacon_frame.hpp"
 #include "sim/uwb/attacker.hpp"
 
 namespace landloc::sim {
@@ -33,18 +34,19 @@ void UwbDevice::handle(const uwb::RadioEvent& event) {
   const uint32_t sender = radio_.delivered_sender_key();
   const bool hostile = is_attacker_air_key(sender);
   const bool replay = sender == kAttackerAirKey + static_cast<uint32_t>(AttackKind::Replay);
-  const uint32_t dispatched = node_.counters().dispatched;
+  const auto dispatched_or_used = [this] { return node_.counters().dispatched + (frames_used_ ? *frames_used_ : 0u); };
+  const uint32_t dispatched = dispatched_or_used();
   const uint32_t accepted = auth_ ? auth_->counters().accepted : 0;
   const uint32_t rejected = auth_ ? auth_->counters().total_rejected() : 0;
   const uwb::TimeoutUs next = h.on_event(radio_, event);
   const uint32_t now_rejected = auth_ ? auth_->counters().total_rejected() : 0;
   if (hostile) {
-    const uint32_t taken = node_.counters().dispatched - dispatched;
+    const uint32_t taken = dispatched_or_used() - dispatched;
     const uint32_t passed = auth_ ? auth_->counters().accepted - accepted : 0;
     tally_.attacker_taken += taken;
-    const bool trusted = event.data != nullptr && event.frame_length > 3 &&
-                         uwb::is_known_frame_type(static_cast<uint8_t>(event.data[3] & ~uwb::kAuthFlag)) &&
-                         uwb::is_trusted_frame_type(static_cast<uwb::FrameType>(event.data[3] & ~uwb::kAuthFlag));
+    const uint8_t type = event.data != nullptr && event.frame_length > 3 ? static_cast<uint8_t>(event.data[3] & ~uwb::kAuthFlag) : 0xFF;
+    const bool trusted = type == swarm::kBeaconFrameType ||
+                         (uwb::is_known_frame_type(type) && uwb::is_trusted_frame_type(static_cast<uwb::FrameType>(type)));
     if (!replay && trusted) tally_.forgeries_taken += taken;
     if (!replay && !trusted) tally_.untrusted_forgeries_taken += taken;
     if (replay) {

@@ -64,7 +64,12 @@ class UwbDevice final : public uwb::RangingObserver, public uwb::MessageObserver
   void set_position(const Eigen::Vector3d& p) { radio_.set_position(p); }
   // Route radio events to a role that wraps the node (nullptr: the node itself), and re-arm the
   // software timer with what the caller's own action returned.
-  void set_handler(uwb::EventHandler* handler) { handler_ = handler; }
+  // `frames_used`, when given, is the role's count of frames it acted on (the beacon roles, which
+  // bypass the node): the security tally then attributes its increments as it does dispatches.
+  void set_handler(uwb::EventHandler* handler, const uint32_t* frames_used = nullptr) {
+    handler_ = handler;
+    frames_used_ = frames_used;
+  }
   void arm_timeout(uwb::TimeoutUs timeout_us) { arm(timeout_us); }
   // The device dies (a crashed drone, a flat battery, a browned-out deck): the radio sleeps and
   // the firmware stops, so no event, timeout, transmission or reception happens any more.
@@ -77,6 +82,7 @@ class UwbDevice final : public uwb::RangingObserver, public uwb::MessageObserver
   void enable_security(const uint8_t key[16], uint8_t epoch);
   void reboot_security();
   const uwb::FrameAuth* auth() const { return auth_.get(); }
+  uwb::FrameAuth* auth() { return auth_.get(); }  // for roles that bypass the node (beacons)
   const SecurityTally& security_tally() const { return tally_; }
 
   // Everything this device's stack reported, in order.
@@ -104,6 +110,7 @@ class UwbDevice final : public uwb::RangingObserver, public uwb::MessageObserver
   uwb::TwrResponder responder_;
   uwb::Messenger messenger_;
   uwb::EventHandler* handler_ = nullptr;
+  const uint32_t* frames_used_ = nullptr;
   EventId timer_ = kNoEvent;
   bool failed_ = false;
   std::unique_ptr<uwb::FrameAuth> auth_;

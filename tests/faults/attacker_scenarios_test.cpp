@@ -134,6 +134,75 @@ TEST(Attacker, WithoutSecurityTheAttackerWins) {
   ::testing::Test::RecordProperty("l_rmse_twin_m", std::to_string(l_rmse(f.twin)));
 }
 
+// Beacon mode (`ranging: {mode: tdoa}`): the ADs' beacons are sealed and verified; the attacker
+// replays recorded beacons and forges beacons under real AD ids between the burst's slots.
+TEST(Attacker, SecuredTdoaActsOnNoForgedOrReplayedBeacon) {
+  const Flown f = fly("attacker_tdoa_secured");
+  ASSERT_TRUE(f.attacked.error.empty()) << f.attacked.error;
+  ASSERT_TRUE(f.twin.error.empty()) << f.twin.error;
+  const SecurityOutcome& s = f.attacked.security;
+  EXPECT_GT(f.attacked.sim_seconds, kClockWrapS);
+  EXPECT_GT(s.attacker.sent[static_cast<int>(AttackKind::Replay)], 500u);
+  EXPECT_GT(s.attacker.sent[static_cast<int>(AttackKind::ForgeCoordinates)], 500u);
+  EXPECT_EQ(s.forgeries_taken, 0u) << "a role used a forged beacon";
+  EXPECT_EQ(s.attacker_accepted, 0u);
+  EXPECT_EQ(s.false_rejections, 0u);
+  EXPECT_EQ(f.twin.security.false_rejections, 0u);
+  EXPECT_EQ(f.twin.security.attacker_rejected, 0u);
+  uint64_t twin_rejected = 0;
+  for (uint64_t r : f.twin.security.rejected) twin_rejected += r;
+  EXPECT_EQ(twin_rejected, 0u) << "the attacker-free twin rejected a genuine beacon";
+  EXPECT_GT(rejected(s, uwb::AuthReject::BadMac), 500u);
+  EXPECT_GT(rejected(s, uwb::AuthReject::Replay), 20u);  // most replays find the receivers asleep between bursts
+  EXPECT_TRUE(s.rebooted);
+  // Every beacon sealed (4 ADs at 100 Hz), and the listeners accepted them.
+  EXPECT_GT(f.twin.security.sealed, 4000u);
+  EXPECT_GT(f.twin.security.accepted, 4u * f.twin.security.sealed);
+  ::testing::Test::RecordProperty("replays_of_unseen_frames_accepted", std::to_string(s.replays_accepted));
+  expect_l_rmse_within_5_percent("attacker_tdoa_secured");
+}
+
+TEST(Attacker, WithoutSecurityForgedBeaconsMoveTheMds) {
+  const Flown f = fly("attacker_tdoa_unsecured");
+  ASSERT_TRUE(f.attacked.error.empty()) << f.attacked.error;
+  ASSERT_TRUE(f.twin.error.empty()) << f.twin.error;
+  const SecurityOutcome& s = f.attacked.security;
+  EXPECT_FALSE(s.enabled);
+  EXPECT_GT(s.forgeries_taken, 500u);
+  const double attacked = l_rmse(f.attacked), twin = l_rmse(f.twin);
+  ::testing::Test::RecordProperty("l_rmse_attacked_m", std::to_string(attacked));
+  ::testing::Test::RecordProperty("l_rmse_twin_m", std::to_string(twin));
+  EXPECT_GT(attacked, 1.5 * twin) << "attacked " << attacked << " m vs twin " << twin << " m";
+}
+
+// Issue 18: 0 false rejections over whole missions, 30 % packet loss, the 40-bit clock wrap and
+// AD0's reboot (its next epoch) included, in both ranging modes, with and without the attacker.
+TEST(Attacker, NoGenuineFrameIsRejectedUnder30PercentLossWrapAndReboot) {
+  for (const char* name : {"attacker_secured", "attacker_tdoa_secured"}) {
+    const ScenarioResult sc = load_scenario(std::string(LANDLOC_SOURCE_DIR) + "/scenarios/faults/" + name + ".yaml");
+    ASSERT_TRUE(sc.ok) << sc.error;
+    MissionConfig c = sc.config;
+    c.circle_duration_s = kCircleS;
+    c.channel.packet_loss = 0.3;
+    MissionConfig quiet = c;
+    quiet.faults.attacker = AttackerConfig{};
+    for (const MissionConfig& m : {c, quiet}) {
+      const MissionResult r = run_mission(m);
+      ASSERT_TRUE(r.error.empty()) << name << ": " << r.error;
+      EXPECT_GT(r.sim_seconds, kClockWrapS) << name;
+      EXPECT_TRUE(r.security.rebooted) << name;
+      EXPECT_GT(r.security.accepted, 5000u) << name;
+      EXPECT_EQ(r.security.false_rejections, 0u) << name;
+      EXPECT_EQ(r.security.forgeries_taken, 0u) << name;
+      if (m.faults.attacker.rate_hz == 0.0) {
+        uint64_t total = 0;
+        for (uint64_t x : r.security.rejected) total += x;
+        EXPECT_EQ(total, 0u) << name << ": a genuine frame was rejected under 30 % loss";
+      }
+    }
+  }
+}
+
 TEST(Attacker, SecurityWithoutKeyIsAClearError) {
   MissionConfig c;
   c.security.enabled = true;
@@ -142,6 +211,12 @@ TEST(Attacker, SecurityWithoutKeyIsAClearError) {
   const ScenarioResult s = parse_scenario("system: ideal-landing\nsecurity: {enabled: true}\n", "x.yaml");
   EXPECT_FALSE(s.ok);
   EXPECT_NE(s.error.find("security.key_hex"), std::string::npos) << s.error;
+  // The beacon mode too.
+  c.ranging.mode = RangingMode::Tdoa;
+  EXPECT_NE(run_mission(c).error.find("key_hex"), std::string::npos);
+  const ScenarioResult t = parse_scenario("system: ideal-landing\nranging: {mode: tdoa}\nsecurity: {enabled: true}\n", "x.yaml");
+  EXPECT_FALSE(t.ok);
+  EXPECT_NE(t.error.find("security.key_hex"), std::string::npos) << t.error;
 }
 
 }  // namespace

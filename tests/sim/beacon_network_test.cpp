@@ -196,5 +196,48 @@ TEST(BeaconNetwork, OneAndOneHundredTwentyEightListeningMdsSeeTheSameAnchorSched
   }
 }
 
+// Frame authentication on (issue 18): every beacon goes out sealed (12 bytes more on air, still
+// one per slot with no collision), every AD and listener verifies it before use, and the ranges
+// and TDoAs are those of the plain network: nothing genuine is rejected.
+TEST(BeaconNetwork, SealedBeaconsGiveTheSameRangesAndTdoasWithNoRejection) {
+  const uint8_t key[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  Net net(ideal_channel(), 2);
+  for (int i = 0; i < 4; ++i) {
+    net.ads[i]->enable_security(key, 1);
+    net.roles[i]->set_auth(net.ads[i]->auth());
+  }
+  for (size_t j = 0; j < net.md_devs.size(); ++j) {
+    net.md_devs[j]->enable_security(key, 1);
+    net.listeners[j]->set_auth(net.md_devs[j]->auth());
+  }
+  net.start();
+  net.bed.run_for(1.0);
+  for (int i = 0; i < 4; ++i) {
+    const auto& c = net.roles[i]->counters();
+    EXPECT_GE(c.beacons_sent, 95u) << "AD" << i;
+    EXPECT_EQ(c.tx_refused, 0u);
+    EXPECT_EQ(c.frames_rejected, 0u);
+    EXPECT_EQ(net.ads[i]->auth()->counters().sealed, c.beacons_sent);
+    EXPECT_EQ(net.ads[i]->auth()->counters().total_rejected(), 0u);
+    EXPECT_GE(c.beacons_used, 3u * 90u);
+    EXPECT_GE(net.logs[i]->ranges.size(), 3u * 90u) << "AD" << i;
+    for (const BeaconRange& r : net.logs[i]->ranges) {
+      EXPECT_NEAR(r.distance_m, (kAdPositions[i] - kAdPositions[r.peer_id]).norm(), 0.02) << i << "-" << int(r.peer_id);
+    }
+    EXPECT_EQ(net.ads[i]->radio().counters().rx_collisions, 0u);
+  }
+  for (size_t j = 0; j < net.md_devs.size(); ++j) {
+    EXPECT_EQ(net.md_devs[j]->auth()->counters().total_rejected(), 0u);
+    EXPECT_EQ(net.listeners[j]->counters().frames_rejected, 0u);
+    EXPECT_GT(net.tdoa[j]->tdoas.size(), 4u * 80u) << "MD" << j;
+    for (const auto& m : net.tdoa[j]->tdoas) {
+      const Eigen::Vector3d& p = net.md_pos[j];
+      ASSERT_NEAR(m.distance_diff_m, (p - kAdPositions[m.id1]).norm() - (p - kAdPositions[m.id0]).norm(), 0.03);
+    }
+  }
+  // Every beacon a listener used passed authentication, and only those.
+  EXPECT_EQ(net.listeners[0]->counters().beacons_used, net.md_devs[0]->auth()->counters().accepted);
+}
+
 }  // namespace
 }  // namespace landloc::sim

@@ -76,6 +76,7 @@ uwb::TimeoutUs BeaconAnchorRole::manage_receiver(uwb::Radio& radio, uwb::Timeout
 
 uwb::TimeoutUs BeaconAnchorRole::start(uwb::Radio& radio) {
   if (!config_.schedule.valid() || config_.index >= config_.schedule.anchors) return uwb::kNoTimeout;
+  if (auth_ != nullptr && config_.schedule.anchors > kMaxSealedBeaconAnchors) return uwb::kNoTimeout;  // entries would not fit
   running_ = true;
   ever_sent_ = tx_programmed_ = false;
   rx_on_ = false;
@@ -109,12 +110,18 @@ void BeaconAnchorRole::plan_from(uint8_t j, uint64_t rx_ticks, uint64_t now) {
 void BeaconAnchorRole::on_frame(uwb::Radio& radio, const uwb::RadioEvent& event) {
   Beacon beacon;
   uint8_t src = 0;
-  const bool ok = decode_beacon(event.data, event.frame_length, &src, &beacon) == BeaconDecodeStatus::Ok;
+  const BeaconOpen opened = open_beacon(auth_, event.data, event.frame_length, &src, &beacon);
+  if (opened == BeaconOpen::Rejected) {
+    ++counters_.frames_rejected;
+    return;
+  }
+  const bool ok = opened == BeaconOpen::Ok;
   const int j = ok ? static_cast<int>(src) - config_.first_ad_id : -1;
   if (j < 0 || j >= config_.schedule.anchors || j == config_.index) {
     ++counters_.frames_ignored;
     return;
   }
+  ++counters_.beacons_used;
   BeaconRange range;
   if (ranger_.on_beacon(src, beacon, event.timestamp_ticks, &range) && observer_ != nullptr) {
     observer_->on_beacon_range(range);
@@ -184,7 +191,7 @@ uwb::TimeoutUs BeaconAnchorRole::act(uwb::Radio& radio) {
   for (int k = 0; k < 3; ++k) beacon.position_mm[k] = position_mm_[k];
   ranger_.prepare(seq_, uwb::predicted_tx_timestamp(planned_ticks_, radio.tx_antenna_delay_ticks()), &beacon);
   uint8_t bytes[uwb::kMaxFrameLength];
-  const size_t length = encode_beacon(beacon, id(), bytes, sizeof bytes);
+  const size_t length = encode_sealed_beacon(beacon, id(), auth_, bytes, sizeof bytes);
   uwb::TxRequest tx;
   tx.data = bytes;
   tx.length = static_cast<uint16_t>(length);

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 
+#include "core/swarm/beacon/beacon_auth.hpp"
 #include "core/swarm/beacon/beacon_frame.hpp"
 #include "core/swarm/beacon/beacon_ranging.hpp"
 #include "core/swarm/beacon/beacon_schedule.hpp"
@@ -47,6 +48,8 @@ struct BeaconAnchorCounters {
   uint32_t timed_by_lower = 0;  // cycles timed from a lower AD's beacon
   uint32_t self_timed = 0;      // cycles timed from our own previous beacon
   uint32_t frames_ignored = 0;  // foreign, malformed, or not from an AD of this schedule
+  uint32_t frames_rejected = 0; // beacons that failed authentication (reasons: the FrameAuth's counters)
+  uint32_t beacons_used = 0;    // beacons of the other ADs taken for ranging and timing
 };
 
 class BeaconAnchorRole final : public uwb::EventHandler {
@@ -56,6 +59,9 @@ class BeaconAnchorRole final : public uwb::EventHandler {
   // The position announced in every beacon; false (and unchanged) beyond ±32.767 m or not finite.
   bool set_position(const float position_m[3]);
   void set_observer(BeaconRangeObserver* observer) { observer_ = observer; }
+  // Frame authentication (beacon_auth.hpp; nullptr: off): beacons go out sealed and only
+  // verified beacons are used. With it, start() refuses more than kMaxSealedBeaconAnchors ADs.
+  void set_auth(uwb::FrameAuth* auth) { auth_ = auth; }
 
   // Start beaconing (after landing); returns the timeout to arm.
   uwb::TimeoutUs start(uwb::Radio& radio);
@@ -79,6 +85,7 @@ class BeaconAnchorRole final : public uwb::EventHandler {
   BeaconAnchorConfig config_;
   BeaconRanger ranger_;
   BeaconRangeObserver* observer_ = nullptr;
+  uwb::FrameAuth* auth_ = nullptr;
   int16_t position_mm_[3] = {0, 0, 0};
   bool running_ = false;
   bool ever_sent_ = false;

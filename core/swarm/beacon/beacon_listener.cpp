@@ -25,14 +25,16 @@ void BeaconListenerRole::on_frame(const uwb::RadioEvent& event) {
   ++counters_.frames;
   Beacon beacon;
   uint8_t src = 0;
-  if (decode_beacon(event.data, event.frame_length, &src, &beacon) != BeaconDecodeStatus::Ok) {
-    ++counters_.frames_ignored;
+  const BeaconOpen opened = open_beacon(auth_, event.data, event.frame_length, &src, &beacon);
+  if (opened != BeaconOpen::Ok) {
+    ++(opened == BeaconOpen::Rejected ? counters_.frames_rejected : counters_.frames_ignored);
     return;
   }
-  est::TdoaMeasurement m;
-  if (tdoa_.on_beacon(src, beacon, event.timestamp_ticks, &m) && sink_ != nullptr) sink_->on_tdoa(m, event.timestamp_ticks);
   const int j = static_cast<int>(src) - config_.tdoa.first_ad_id;
   if (j < 0 || j >= config_.tdoa.anchors) return;
+  ++counters_.beacons_used;
+  est::TdoaMeasurement m;
+  if (tdoa_.on_beacon(src, beacon, event.timestamp_ticks, &m) && sink_ != nullptr) sink_->on_tdoa(m, event.timestamp_ticks);
   // AD_j's RMARKER came j slots after the burst's start (ToF ≪ a slot).
   burst_start_ = uwb::add40(event.timestamp_ticks, -static_cast<int64_t>(us_to_ticks(config_.schedule.slot_offset_us(static_cast<uint8_t>(j)))));
   synced_ = true;

@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "core/estimation/ekf/measurements.hpp"
+#include "core/swarm/beacon/beacon_auth.hpp"
 #include "core/swarm/beacon/beacon_schedule.hpp"
 #include "core/swarm/beacon/beacon_tdoa.hpp"
 #include "core/uwb/node.hpp"
@@ -39,6 +40,8 @@ struct BeaconListenerConfig {
 struct BeaconListenerCounters {
   uint32_t frames = 0;
   uint32_t frames_ignored = 0;  // foreign, malformed, or no beacon of our ADs
+  uint32_t frames_rejected = 0; // beacons that failed authentication (reasons: the FrameAuth's counters)
+  uint32_t beacons_used = 0;    // beacons of our ADs handed to the TDoA
   uint32_t rx_errors = 0;
   uint32_t bursts_slept = 0;    // times the radio slept between bursts
   uint32_t resyncs = 0;         // times the receiver stayed on to find the burst again
@@ -49,6 +52,8 @@ class BeaconListenerRole final : public uwb::EventHandler {
   explicit BeaconListenerRole(const BeaconListenerConfig& config) : config_(config), tdoa_(config.tdoa) {}
   explicit BeaconListenerRole(const BeaconTdoaConfig& tdoa) : BeaconListenerRole(BeaconListenerConfig{tdoa}) {}
   void set_sink(TdoaSink* sink) { sink_ = sink; }
+  // Frame authentication (beacon_auth.hpp; nullptr: off): only verified beacons are used.
+  void set_auth(uwb::FrameAuth* auth) { auth_ = auth; }
 
   uwb::TimeoutUs start(uwb::Radio& radio);
   void stop(uwb::Radio& radio);
@@ -66,6 +71,7 @@ class BeaconListenerRole final : public uwb::EventHandler {
   BeaconListenerConfig config_;
   BeaconTdoa tdoa_;
   TdoaSink* sink_ = nullptr;
+  uwb::FrameAuth* auth_ = nullptr;
   bool running_ = false;
   Phase phase_ = Phase::Listening;
   bool rx_on_ = false;

@@ -236,5 +236,93 @@ TEST(FrameAuth, SealRefusesWithoutKeyOrOversizePayload) {
   EXPECT_EQ(tx.seal(big, buf, kMaxFrameLength - kFcsLength - 1), 0u);
 }
 
+// Strictly monotonic per sender and epoch (issue 18: "replayed or older counters rejected"): a
+// frame the receiver never got, replayed after any later frame of its sender reached it, is a
+// replay, however it was missed (lost, collided, receiver off).
+TEST(FrameAuth, MissedFrameReplayedLaterIsAReplay) {
+  FrameAuth tx, rx;
+  tx.set_key(kKey, 2);
+  rx.set_key(kKey, 0);
+  Frame out;
+  std::vector<std::vector<uint8_t>> sent;
+  for (int i = 0; i < 6; ++i) sent.push_back(seal(tx, coords_poll(1, 12)));
+  // The receiver gets 0, 2 and 5; 1, 3 and 4 are lost.
+  for (int i : {0, 2, 5}) ASSERT_EQ(open(rx, sent[i], &out).status, OpenStatus::Ok) << i;
+  for (int i : {1, 3, 4, 0, 2, 5}) {
+    const OpenResult r = open(rx, sent[i], &out);
+    EXPECT_EQ(r.status, OpenStatus::Rejected) << i;
+    EXPECT_EQ(r.reject, AuthReject::Replay) << i;
+  }
+  EXPECT_EQ(rx.counters().rejected[static_cast<int>(AuthReject::Replay)], 6u);
+  EXPECT_EQ(rx.counters().accepted, 3u);
+  // The one case a counter cannot tell from fresh: the lost frame replayed before any later frame
+  // of its sender arrives carries the next counter, so it passes (its content is genuine, only
+  // late; README "Security"); the sender's next frame still passes, and the replay is dead.
+  FrameAuth rx2;
+  rx2.set_key(kKey, 0);
+  ASSERT_EQ(open(rx2, sent[0], &out).status, OpenStatus::Ok);
+  EXPECT_EQ(open(rx2, sent[1], &out).status, OpenStatus::Ok);  // sent[1] lost, then replayed
+  EXPECT_EQ(open(rx2, sent[2], &out).status, OpenStatus::Ok);
+  EXPECT_EQ(open(rx2, sent[1], &out).reject, AuthReject::Replay);
+}
+
+// The byte-level pair used by the beacons (type 0x08, outside FrameType): sealed in place,
+// opened into a plain copy; every rejection as for open().
+TEST(FrameAuth, EncodedFramesSealAndOpenLikeFrames) {
+  FrameAuth tx, rx, wrong;
+  tx.set_key(kKey, 1);
+  rx.set_key(kKey, 0);
+  wrong.set_key(kOtherKey, 1);
+  const auto encoded = [](uint8_t src, uint8_t fill) {
+    std::vector<uint8_t> b(kMaxFrameLength, 0);
+    b[0] = kControlByte;
+    b[1] = src;
+    b[2] = kBroadcastId;
+    b[3] = 0x08;
+    for (size_t i = 4; i < 24; ++i) b[i] = static_cast<uint8_t>(fill + i);
+    return b;
+  };
+  std::vector<uint8_t> b = encoded(3, 0x40);
+  const size_t n = tx.seal_encoded(b.data(), 24, b.size());
+  ASSERT_EQ(n, 24 + kAuthTrailerLength);
+  EXPECT_EQ(b[3], 0x08 | kAuthFlag);
+  b.resize(n);
+  b.insert(b.end(), {0xAA, 0xBB});
+  uint8_t plain[kMaxFrameLength];
+  size_t plain_length = 0;
+  ASSERT_EQ(rx.open_encoded(b.data(), b.size(), plain, &plain_length).status, OpenStatus::Ok);
+  ASSERT_EQ(plain_length, 24 + kFcsLength);
+  const std::vector<uint8_t> want = encoded(3, 0x40);
+  for (size_t i = 0; i < 24; ++i) EXPECT_EQ(plain[i], want[i]) << i;
+  EXPECT_EQ(plain[24], 0xAA);
+  EXPECT_EQ(plain[25], 0xBB);
+  EXPECT_EQ(rx.open_encoded(b.data(), b.size(), plain, &plain_length).reject, AuthReject::Replay);
+  // Every flipped bit of the signed bytes (the FCS is not signed).
+  for (size_t byte = 0; byte + kFcsLength < b.size(); ++byte) {
+    std::vector<uint8_t> x = b;
+    x[byte] = static_cast<uint8_t>(x[byte] ^ 0x04);
+    EXPECT_NE(rx.open_encoded(x.data(), x.size(), plain, &plain_length).status, OpenStatus::Ok) << byte;
+  }
+  // Unflagged (sent plain), under the wrong key, cut short.
+  std::vector<uint8_t> unsealed = encoded(3, 0x40);
+  unsealed.resize(26);
+  EXPECT_EQ(rx.open_encoded(unsealed.data(), unsealed.size(), plain, &plain_length).reject, AuthReject::MissingTag);
+  std::vector<uint8_t> forged = encoded(3, 0x50);
+  const size_t m = wrong.seal_encoded(forged.data(), 24, forged.size());
+  EXPECT_EQ(rx.open_encoded(forged.data(), m + kFcsLength, plain, &plain_length).reject, AuthReject::BadMac);
+  std::vector<uint8_t> cut(b.begin(), b.begin() + 10);
+  cut[3] = 0x08 | kAuthFlag;
+  EXPECT_EQ(rx.open_encoded(cut.data(), cut.size(), plain, &plain_length).reject, AuthReject::Truncated);
+  EXPECT_EQ(rx.open_encoded(nullptr, 30, plain, &plain_length).status, OpenStatus::DecodeError);
+  // The trailer must fit in the 127-byte frame.
+  std::vector<uint8_t> big(kMaxFrameLength, 0);
+  big[0] = kControlByte;
+  EXPECT_EQ(tx.seal_encoded(big.data(), kMaxFrameLength - kFcsLength - kAuthTrailerLength, big.size()),
+            kMaxFrameLength - kFcsLength);
+  EXPECT_EQ(tx.seal_encoded(big.data(), kMaxFrameLength - kFcsLength - kAuthTrailerLength + 1, big.size()), 0u);
+  FrameAuth keyless;
+  EXPECT_EQ(keyless.seal_encoded(big.data(), 20, big.size()), 0u);
+}
+
 }  // namespace
 }  // namespace landloc::uwb
