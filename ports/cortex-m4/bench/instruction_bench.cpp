@@ -17,6 +17,8 @@
 //   frame_mac_poll   seal a coordinate poll (8-byte payload: one AES-CMAC block) into a TX buffer
 //   frame_verify_poll open it again on the receiver: MAC check, replay state, payload copy
 //   frame_mac_asl_coordinates  seal the ASL coordinates of 4 ADs (26-byte payload, 3 blocks)
+//   frame_mac_beacon    seal a 4-AD beacon in place (34-byte payload, 3 blocks: beacon_auth.hpp)
+//   frame_verify_beacon open it on a listener: MAC check, replay state, plain copy, beacon decode
 // (core/uwb/frame_auth.hpp; the key schedule and subkeys are set once, outside the count.)
 // The EKF (predict, range/flow/ToF updates) and MDS (4, 8, 16 anchors) are added the same way:
 // a context, an operation and one measure() call each, under the keys of bench/results.json's
@@ -39,6 +41,7 @@
 #include "core/estimation/mds/classical_mds.hpp"
 #include "core/estimation/mds/shape_refinement.hpp"
 #include "core/estimation/mds/weighted_procrustes.hpp"
+#include "core/swarm/beacon/beacon_auth.hpp"
 #include "core/swarm/beacon/beacon_frame.hpp"
 #include "core/swarm/beacon/beacon_ranging.hpp"
 #include "core/swarm/beacon/beacon_tdoa.hpp"
@@ -131,6 +134,16 @@ struct AuthCase {
   uint8_t wire[kMaxFrameLength];
   size_t wire_length = 0;
   OpenResult verdict;
+};
+
+struct SealedBeaconCase {
+  FrameAuth* tx = nullptr;
+  FrameAuth* rx = nullptr;
+  landloc::swarm::Beacon beacon, decoded;
+  uint8_t wire[kMaxFrameLength] = {};
+  size_t length = 0;
+  uint8_t src = 0;
+  landloc::swarm::BeaconOpen verdict = landloc::swarm::BeaconOpen::NotABeacon;
 };
 
 struct MdsCase {
@@ -302,6 +315,24 @@ int landloc_run_checks(Report& r) {
     }, &bc);
     // The MD is 1500 ticks from A's and 2000 from B's signal path: Δd = 500 ticks ≈ 2.34 m.
     r.check(bc.formed && std::fabs(bc.m.distance_diff_m - 500.0f * kMetresPerTickF) < 0.01f, "beacon_tdoa formed the TDoA");
+    // The sealed beacon (issue 18), with the AuthCase's keyed sender and receiver.
+    static SealedBeaconCase sb;
+    sb.tx = &a.tx;
+    sb.rx = &a.rx;
+    sb.beacon = bc.a2;
+    sb.length = encode_beacon(sb.beacon, 0, sb.wire, sizeof sb.wire);
+    measure(r, "frame_mac_beacon", [](void* c) {
+      SealedBeaconCase& x = as<SealedBeaconCase>(c);
+      x.length = x.tx->seal_encoded(x.wire, x.length, sizeof x.wire);
+    }, &sb);
+    r.check(sb.length == kHeaderLength + beacon_payload_length(3) + kAuthTrailerLength, "frame_mac_beacon sealed the beacon");
+    sb.length += kFcsLength;
+    measure(r, "frame_verify_beacon", [](void* c) {
+      SealedBeaconCase& x = as<SealedBeaconCase>(c);
+      x.verdict = open_beacon(x.rx, x.wire, x.length, &x.src, &x.decoded);
+    }, &sb);
+    r.check(sb.verdict == BeaconOpen::Ok && sb.decoded.entries[2].rx_timestamp == bc.a2.entries[2].rx_timestamp,
+            "frame_verify_beacon accepted the beacon");
   }
 
   using namespace landloc::est;
