@@ -42,7 +42,9 @@ inline constexpr uint32_t kMaxCounter = 0xFFFFFFu;
 // carrying the anchor's coordinates, and every UserMessage (the swarm messages of
 // core/swarm/swarm_messages.hpp: the MD-count broadcast, ASL start / reports / coordinates). A new trusted
 // frame type is one more case here. Ranging frames without content (RangeInit, Response, Final,
-// Result) stay plain: their timestamps are physical (see above).
+// Result) stay plain: their timestamps are physical (see above). The beacons of the scalable
+// ranging mode (type 0x08, outside FrameType) are trusted too; core/swarm/beacon/beacon_auth.hpp
+// seals and opens them with seal_encoded / open_encoded.
 constexpr bool is_trusted_frame_type(FrameType type) {
   switch (type) {
     case FrameType::RangeInitCoords:

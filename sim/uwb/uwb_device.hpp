@@ -31,7 +31,7 @@ struct SecurityTally {
   uint32_t attacker_accepted = 0;  // authenticated frames from the attacker the node accepted (forged: must be 0)
   uint32_t attacker_rejected = 0;
   uint32_t attacker_taken = 0;     // attacker frames handed to a protocol (with or without security)
-  uint32_t forgeries_taken = 0;    // … of them forged trusted frames: with security, always 0
+  uint32_t forgeries_taken = 0;    // … of them forged trusted frames (beacons included): with security, always 0
   uint32_t untrusted_forgeries_taken = 0;  // … forged plain ranging frames (a Final racing the genuine one)
   uint32_t replays_accepted = 0;   // replays that passed authentication (frames the node never got)
 };
