@@ -21,6 +21,13 @@ class EventAction {
   EventAction(std::nullptr_t) {}  // NOLINT: like std::function, an empty action from nullptr
   template <class F, class D = std::decay_t<F>, class = std::enable_if_t<!std::is_same_v<D, EventAction>>>
   EventAction(F&& f) {  // NOLINT: implicit, so lambdas pass where an action is expected
+    emplace(std::forward<F>(f));
+  }
+  // Builds the callable in place (after destroying what was held): EventQueue puts an event's
+  // captures straight into its slot this way, without a temporary action moved in.
+  template <class F, class D = std::decay_t<F>, class = std::enable_if_t<!std::is_same_v<D, EventAction>>>
+  void emplace(F&& f) {
+    reset();
     if constexpr (sizeof(D) <= kInline && alignof(D) <= alignof(std::max_align_t) && std::is_nothrow_move_constructible_v<D>) {
       ::new (static_cast<void*>(storage_)) D(std::forward<F>(f));
       ops_ = &kInlineOps<D>;

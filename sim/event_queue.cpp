@@ -6,69 +6,134 @@
 
 namespace landloc::sim {
 
-EventId EventQueue::schedule_at(SimTime t, Action action) {
-  uint32_t slot;
+uint32_t EventQueue::acquire_slot() {
   if (!free_slots_.empty()) {
-    slot = free_slots_.back();
+    const uint32_t s = free_slots_.back();
     free_slots_.pop_back();
-  } else {
-    if (slots_.size() > kSlotMask) {
-      std::fprintf(stderr, "EventQueue: more than %llu events pending\n", static_cast<unsigned long long>(kSlotMask));
-      std::abort();
-    }
-    slot = static_cast<uint32_t>(slots_.size());
-    slots_.emplace_back();
+    return s;
   }
-  const EventId id = (next_sequence_++ << kSlotBits) | slot;
-  slots_[slot].id = id;
-  slots_[slot].action = std::move(action);
+  if (slot_count_ > kSlotMask) {
+    std::fprintf(stderr, "EventQueue: more than %llu events pending\n", static_cast<unsigned long long>(kSlotMask));
+    std::abort();
+  }
+  if ((slot_count_ & kChunkMask) == 0) chunks_.push_back(std::make_unique<Slot[]>(size_t{1} << kChunkBits));
+  return slot_count_++;
+}
+
+EventId EventQueue::push(SimTime t, uint32_t s, uint64_t sequence) {
+  const EventId id = (sequence << kSlotBits) | s;
+  slot(s).id = id;
   ++live_;
-  heap_.push({t < now_ ? now_ : t, id});
+  // Sift up with a hole: parents move down until the new entry's place is found.
+  const Entry e{t < now_ ? now_ : t, id};
+  size_t i = heap_.size();
+  heap_.push_back(e);
+  while (i > 0) {
+    const size_t parent = (i - 1) / 4;
+    if (!earlier(e, heap_[parent])) break;
+    heap_[i] = heap_[parent];
+    i = parent;
+  }
+  heap_[i] = e;
   return id;
 }
 
-bool EventQueue::pending(EventId id) const {
-  const uint64_t slot = id & kSlotMask;
-  return id != kNoEvent && slot < slots_.size() && slots_[slot].id == id;
+void EventQueue::pop_top() {
+  const Entry last = heap_.back();
+  heap_.pop_back();
+  const size_t n = heap_.size();
+  if (n == 0) return;
+  // Sift the last entry down from the root: the earliest of up to 4 children moves up.
+  size_t i = 0;
+  while (true) {
+    const size_t first = 4 * i + 1;
+    if (first >= n) break;
+    size_t best = first;
+    const size_t end = first + 4 < n ? first + 4 : n;
+    for (size_t c = first + 1; c < end; ++c) {
+      if (earlier(heap_[c], heap_[best])) best = c;
+    }
+    if (!earlier(heap_[best], last)) break;
+    heap_[i] = heap_[best];
+    i = best;
+  }
+  heap_[i] = last;
 }
 
-EventQueue::Action EventQueue::take(EventId id) {
-  Slot& s = slots_[id & kSlotMask];
-  Action a = std::move(s.action);
-  s.id = kNoEvent;
-  free_slots_.push_back(static_cast<uint32_t>(id & kSlotMask));
-  --live_;
-  return a;
+EventId EventQueue::schedule_at(SimTime t, Action action) {
+  const uint32_t s = acquire_slot();
+  slot(s).action = std::move(action);
+  return push(t, s, next_sequence_++);
+}
+
+bool EventQueue::pending(EventId id) const {
+  const uint64_t s = id & kSlotMask;
+  return id != kNoEvent && s < slot_count_ && slot(s).id == id;
 }
 
 void EventQueue::cancel(EventId id) {
-  if (pending(id)) take(id);  // its heap entry is skipped when it comes up
+  if (!pending(id)) return;  // its heap entry is skipped when it comes up
+  Slot& s = slot(id & kSlotMask);
+  s.id = kNoEvent;
+  s.action.reset();
+  free_slots_.push_back(static_cast<uint32_t>(id & kSlotMask));
+  --live_;
+}
+
+void EventQueue::run(const Entry& e) {
+  const auto index = static_cast<uint32_t>(e.id & kSlotMask);
+  Slot& s = slot(index);
+  s.id = kNoEvent;  // no longer pending: cancelling it from inside its own action does nothing
+  --live_;
+  now_ = e.time;
+  ++executed_;
+  s.action();  // in place; the slot is freed only after, so what the action schedules goes elsewhere
+  s.action.reset();
+  free_slots_.push_back(index);
 }
 
 bool EventQueue::step() {
   while (!heap_.empty()) {
-    const Entry e = heap_.top();
-    heap_.pop();
+    const Entry e = heap_.front();
+    pop_top();
     if (!live(e)) continue;  // cancelled
-    Action action = take(e.id);
-    now_ = e.time;
-    ++executed_;
-    action();
+    run(e);
     return true;
   }
   return false;
 }
 
-void EventQueue::run_until(SimTime t) {
+bool EventQueue::claim(SimTime t, uint64_t sequence) {
+  if (t < now_) t = now_;  // as schedule_at clamps
+  if (t > claim_limit_) return false;
   while (!heap_.empty()) {
-    const Entry& e = heap_.top();
+    const Entry& top = heap_.front();
+    if (!live(top)) {
+      pop_top();
+      continue;
+    }
+    if (top.time < t || (top.time == t && (top.id >> kSlotBits) < sequence)) return false;
+    break;
+  }
+  now_ = t;
+  ++executed_;
+  return true;
+}
+
+void EventQueue::run_until(SimTime t) {
+  const SimTime outer_limit = claim_limit_;
+  claim_limit_ = t;
+  while (!heap_.empty()) {
+    const Entry e = heap_.front();
     if (!live(e)) {
-      heap_.pop();
+      pop_top();
       continue;
     }
     if (e.time > t) break;
-    step();
+    pop_top();
+    run(e);
   }
+  claim_limit_ = outer_limit;
   if (t > now_) now_ = t;
 }
 

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <functional>
+#include <string>
 #include <memory>
 #include <vector>
 
@@ -96,6 +98,73 @@ TEST(EventQueue, SlotsAreReusedWithoutConfusingOldIds) {
   q.run_until(20);
   EXPECT_EQ(ran, 10);
   EXPECT_FALSE(q.pending(b));
+}
+
+
+// An event cancelling itself while it runs, or scheduling many more (new slot chunks), must not
+// disturb the action that is running: it runs in place.
+TEST(EventQueue, ARunningActionMayCancelItselfAndScheduleMany) {
+  EventQueue q;
+  std::vector<int> order;
+  EventId self = kNoEvent;
+  self = q.schedule_at(1, [&, token = std::make_shared<int>(4)] {
+    q.cancel(self);
+    for (int i = 0; i < 200; ++i) q.schedule_in(1 + i, [&order, i] { order.push_back(i); });
+    order.push_back(100 * *token);  // the captures are still alive
+  });
+  q.run_until(1000);
+  ASSERT_EQ(order.size(), 201u);
+  EXPECT_EQ(order[0], 400);
+  for (int i = 0; i < 200; ++i) EXPECT_EQ(order[static_cast<size_t>(i) + 1], i);
+}
+
+// A series run through claim() happens in exactly the order its members would have run as
+// events of their own: interleaved with other events at equal times by sequence number, and
+// never past the bound of the running run_until.
+TEST(EventQueue, ClaimedSeriesRunsInTheOrderOfSeparateEvents) {
+  const std::vector<SimTime> times = {10, 20, 20, 30, 40};
+  const auto run = [&](bool as_series) {
+    EventQueue q;
+    std::vector<std::string> order;
+    q.schedule_at(20, [&] { order.push_back("before@20"); });  // scheduled before the series
+    uint64_t first = 0;
+    if (as_series) {
+      first = q.reserve_sequences(times.size());
+    }
+    if (!as_series) {
+      for (size_t k = 0; k < times.size(); ++k) q.schedule_at(times[k], [&order, k] { order.push_back(std::to_string(k)); });
+    }
+    q.schedule_at(20, [&] { order.push_back("after@20"); });  // scheduled after it
+    q.schedule_at(25, [&] {
+      order.push_back("at25");
+      q.schedule_at(30, [&] { order.push_back("late@30"); });  // after the series' own 30
+    });
+    if (as_series) {
+      std::function<void(size_t)> member = [&](size_t k) {
+        while (true) {
+          order.push_back(std::to_string(k));
+          if (++k == times.size()) return;
+          if (!q.claim(times[k], first + k)) {
+            q.schedule_at_sequence(times[k], first + k, [&member, k] { member(k); });
+            return;
+          }
+        }
+      };
+      q.schedule_at_sequence(times[0], first, [&member] { member(0); });
+      q.run_until(35);
+      order.push_back("paused");
+      q.run_until(100);
+    } else {
+      q.run_until(35);
+      order.push_back("paused");
+      q.run_until(100);
+    }
+    return order;
+  };
+  const std::vector<std::string> separate = run(false);
+  EXPECT_EQ(separate, (std::vector<std::string>{"0", "before@20", "1", "2", "after@20", "at25", "3", "late@30",
+                                                "paused", "4"}));
+  EXPECT_EQ(run(true), separate);
 }
 
 }  // namespace
