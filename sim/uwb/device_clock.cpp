@@ -10,13 +10,18 @@ namespace {
 // 63.8976 GHz = 638976 ticks per 10^7 ps.
 constexpr int64_t kTickNum = 638976;
 constexpr int64_t kTickDen = 10'000'000;
-__extension__ typedef __int128 Int128;  // exact t_ps · 638976 (GCC/Clang on 64-bit hosts)
+constexpr int64_t kTickNumReduced = 4992, kTickDenReduced = 78125;  // over gcd 128
+static_assert(kTickNum * kTickDenReduced == kTickDen * kTickNumReduced);
 }  // namespace
 
 void DeviceClock::split(SimTime t, int64_t* whole, double* frac) const {
-  const Int128 num = static_cast<Int128>(t) * kTickNum;
-  int64_t nominal = static_cast<int64_t>(num / kTickDen);
-  double f = static_cast<double>(static_cast<int64_t>(num % kTickDen)) / static_cast<double>(kTickDen);
+  // t · 638976 / 10^7 = t · 4992 / 78125 (the common factor 128 out). Split t = q · 78125 + r so
+  // that only r · 4992 (< 3.9e8) is multiplied: the same quotient and remainder as the 128-bit
+  // product (whose division was a libgcc call, 1 % of a mission), for either sign of t.
+  const int64_t q = t / kTickDenReduced, r = t % kTickDenReduced;
+  const int64_t rn = r * kTickNumReduced;
+  int64_t nominal = q * kTickNumReduced + rn / kTickDenReduced;
+  double f = static_cast<double>(kTickNum / kTickNumReduced * (rn % kTickDenReduced)) / static_cast<double>(kTickDen);
   if (f < 0) {  // t < 0: keep frac in [0, 1)
     f += 1.0;
     --nominal;
