@@ -127,11 +127,16 @@ int main(int argc, char** argv) {
 
   // The paper's swarm, timed `repeat` times (identical runs: same seed); the fastest is the
   // machine's speed, the others lost time to whatever else ran.
+  // On a shared machine the wall time and the CPU time of a run are disturbed differently, so the
+  // least of each is taken on its own (the CPU figure is the steadier one there).
   SwarmRun paper;
+  double paper_min_cpu_s = 0;
   for (int k = 0; k < repeat; ++k) {
     const SwarmRun r = run(8);
     if (k == 0 || r.wall_s < paper.wall_s) paper = r;
+    if (k == 0 || r.cpu_s < paper_min_cpu_s) paper_min_cpu_s = r.cpu_s;
   }
+  paper.cpu_s = paper_min_cpu_s;
   if (!paper.error.empty()) {
     std::fprintf(stderr, "paper swarm: %s\n", paper.error.c_str());
     return 1;
@@ -194,7 +199,7 @@ int main(int argc, char** argv) {
                   {"l_rmse_ideal_landing_m", "the same mission with ideal landing (no landing error)"},
                   {"range_error_rms_m", "fused ranges vs the true MD-AD distance (noise, static link bias, in-flight error)"},
                   {"realtime_factor", "simulated seconds per wall second; paper_swarm is the fastest of --repeat runs"},
-                  {"realtime_factor_cpu", "simulated seconds per second of this thread's CPU time"}}}};
+                  {"realtime_factor_cpu", "simulated seconds per second of this thread's CPU time; paper_swarm is the least CPU time of --repeat runs"}}}};
   // The top-level keys too: {"paper_swarm", "md_16", …, "md_128"} (wall) and its CPU twin.
   j["realtime_factor"] = realtime;
   j["realtime_factor_cpu"] = realtime_cpu;
