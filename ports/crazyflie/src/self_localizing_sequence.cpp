@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "self_localizing_sequence.hpp"
 
+#include <cmath>
+
 namespace landloc::cf {
 namespace {
 
@@ -78,11 +80,11 @@ SlOutput SelfLocalizingSequence::step(const SlCommon& c, const SlInputs& in) {
       }
       if (c.serving) out.request = ServeRequest::Stop;
       plan_ = *c.plan;
-      out.step = command(FlightCommand::Takeoff, 0.0f, 0.0f, plan_.height_m, plan_.takeoff_s);
+      out.step = command(FlightCommand::Takeoff, 0.0f, 0.0f, plan_.height_m, kAdTakeoffS);
       enter(SequencePhase::TakingOff, c.now_ms);
       break;
     case SequencePhase::TakingOff:
-      if (since >= ms_of(plan_.takeoff_s)) enter(SequencePhase::Hovering, c.now_ms);
+      if (since >= ms_of(kAdTakeoffS)) enter(SequencePhase::Hovering, c.now_ms);
       break;
     case SequencePhase::Hovering:
       if (since < kAslHoverMs) break;
@@ -125,13 +127,20 @@ SlOutput SelfLocalizingSequence::step(const SlCommon& c, const SlInputs& in) {
         abort(&out, c.now_ms, "LANDLOC: the estimator did not take the ASL position within 1 s: landing, not serving");
       }
       break;
-    case SequencePhase::Holding:
+    case SequencePhase::Holding: {
       if (since < kAslHoldMs) break;
-      out.step = command(FlightCommand::GoTo, plan_.target_m[0], plan_.target_m[1], plan_.height_m, plan_.goto_s);
+      // As the simulator's ADs fly: at kAdSpeedMps from where the reset put the drone, at least
+      // kAdMinGoToS (flyTime is the ideal / automatic systems' go-to duration).
+      const float dx = plan_.target_m[0] - reset_.position_m[0];
+      const float dy = plan_.target_m[1] - reset_.position_m[1];
+      const float travel_s = std::sqrt(dx * dx + dy * dy) / kAdSpeedMps;
+      goto_s_ = travel_s > kAdMinGoToS ? travel_s : kAdMinGoToS;
+      out.step = command(FlightCommand::GoTo, plan_.target_m[0], plan_.target_m[1], plan_.height_m, goto_s_);
       enter(SequencePhase::Going, c.now_ms);
       break;
+    }
     case SequencePhase::Going:
-      if (since < ms_of(plan_.goto_s) + kLandDelayMs) break;
+      if (since < ms_of(goto_s_) + kLandDelayMs) break;
       out.step = command(FlightCommand::Land, 0.0f, 0.0f, 0.0f, plan_.land_s);
       enter(SequencePhase::Landing, c.now_ms);
       break;

@@ -22,7 +22,10 @@
 
 namespace landloc::cf {
 
+inline constexpr float kAdTakeoffS = 1.5f;            // sim: takeoff(0.5 s, cruise height, 1.5 s)
 inline constexpr uint32_t kAslHoverMs = 500;          // sim: take-off ends at 2.0 s, the ASL begins at 2.5 s
+inline constexpr float kAdSpeedMps = 0.5f;            // sim: MissionConfig::ad_speed_mps
+inline constexpr float kAdMinGoToS = 2.0f;            // sim: fly_to_target_and_land, max(2 s, distance / speed)
 inline constexpr uint32_t kAslTimeoutMs = 15000;      // sim: asl_start + 15 s
 inline constexpr uint32_t kAslResetTimeoutMs = 1000;  // the estimator task applies it within 1 ms
 inline constexpr uint32_t kAslHoldMs = 600;           // sim: q.run_until(now + 0.6 s) after the reset
@@ -102,6 +105,7 @@ class SelfLocalizingSequence {
   uint8_t leader_ = 0;
   uint32_t resets_before_ = 0;
   swarm::AslEkfReset reset_{};
+  float goto_s_ = kAdMinGoToS;  // the go-to's duration, from the distance in the ASL frame
   float served_m_[3] = {0.0f, 0.0f, 0.0f};
 };
 
