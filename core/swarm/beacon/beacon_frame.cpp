@@ -2,26 +2,9 @@
 #include "core/swarm/beacon/beacon_frame.hpp"
 
 #include "core/uwb/device_time.hpp"
+#include "core/uwb/wire_bytes.hpp"
 
 namespace landloc::swarm {
-namespace {
-
-void put40(uint8_t* p, uint64_t v) {
-  for (int i = 0; i < 5; ++i) p[i] = static_cast<uint8_t>(v >> (8 * i));
-}
-uint64_t get40(const uint8_t* p) {
-  uint64_t v = 0;
-  for (int i = 0; i < 5; ++i) v |= uint64_t{p[i]} << (8 * i);
-  return v;
-}
-void put16(uint8_t* p, int16_t v) {
-  const auto u = static_cast<uint16_t>(v);
-  p[0] = static_cast<uint8_t>(u);
-  p[1] = static_cast<uint8_t>(u >> 8);
-}
-int16_t get16(const uint8_t* p) { return static_cast<int16_t>(static_cast<uint16_t>(p[0] | (p[1] << 8))); }
-
-}  // namespace
 
 const BeaconEntry* Beacon::entry_for(uint8_t peer_id) const {
   for (uint8_t i = 0; i < entry_count && i < kMaxBeaconPeers; ++i) {
@@ -50,14 +33,14 @@ size_t encode_beacon(const Beacon& beacon, uint8_t src_id, uint8_t* out, size_t 
   out[3] = kBeaconFrameType;
   uint8_t* p = out + uwb::kHeaderLength;
   p[0] = beacon.seq;
-  put40(p + 1, uwb::wrap40(beacon.tx_timestamp));
-  for (int k = 0; k < 3; ++k) put16(p + 6 + 2 * k, beacon.position_mm[k]);
+  uwb::put_u40(p + 1, uwb::wrap40(beacon.tx_timestamp));
+  for (int k = 0; k < 3; ++k) uwb::put_i16(p + 6 + 2 * k, beacon.position_mm[k]);
   p[12] = beacon.entry_count;
   p += kBeaconFixedLength;
   for (uint8_t i = 0; i < beacon.entry_count; ++i, p += kBeaconEntryLength) {
     p[0] = beacon.entries[i].peer_id;
     p[1] = beacon.entries[i].peer_seq;
-    put40(p + 2, uwb::wrap40(beacon.entries[i].rx_timestamp));
+    uwb::put_u40(p + 2, uwb::wrap40(beacon.entries[i].rx_timestamp));
   }
   return length;
 }
@@ -76,14 +59,14 @@ BeaconDecodeStatus decode_beacon(const uint8_t* data, size_t frame_length, uint8
   *src_id = data[1];
   // Five bytes hold exactly 40 bits: every decoded timestamp is a valid device time.
   out->seq = p[0];
-  out->tx_timestamp = get40(p + 1);
-  for (int k = 0; k < 3; ++k) out->position_mm[k] = get16(p + 6 + 2 * k);
+  out->tx_timestamp = uwb::get_u40(p + 1);
+  for (int k = 0; k < 3; ++k) out->position_mm[k] = uwb::get_i16(p + 6 + 2 * k);
   out->entry_count = n;
   p += kBeaconFixedLength;
   for (uint8_t i = 0; i < n; ++i, p += kBeaconEntryLength) {
     out->entries[i].peer_id = p[0];
     out->entries[i].peer_seq = p[1];
-    out->entries[i].rx_timestamp = get40(p + 2);
+    out->entries[i].rx_timestamp = uwb::get_u40(p + 2);
   }
   return BeaconDecodeStatus::Ok;
 }

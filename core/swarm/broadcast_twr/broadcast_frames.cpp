@@ -3,23 +3,10 @@
 
 #include "core/uwb/device_time.hpp"
 #include "core/uwb/frame.hpp"
+#include "core/uwb/wire_bytes.hpp"
 
 namespace landloc::swarm {
 namespace {
-
-void put40(uint8_t* p, uint64_t v) {
-  for (int i = 0; i < 5; ++i) p[i] = static_cast<uint8_t>(v >> (8 * i));
-}
-uint64_t get40(const uint8_t* p) {
-  uint64_t v = 0;
-  for (int i = 0; i < 5; ++i) v |= uint64_t{p[i]} << (8 * i);
-  return v;
-}
-void put16(uint8_t* p, uint16_t v) {
-  p[0] = static_cast<uint8_t>(v);
-  p[1] = static_cast<uint8_t>(v >> 8);
-}
-uint16_t get16(const uint8_t* p) { return static_cast<uint16_t>(p[0] | (p[1] << 8)); }
 
 size_t header(uint8_t* out, uint8_t src, uint8_t dst, uint8_t type) {
   out[0] = uwb::kControlByte;
@@ -86,9 +73,9 @@ size_t encode_broadcast_response(const BroadcastResponse& r, uint8_t src, uint8_
   const size_t n = header(out, src, dst, kBroadcastResponseType);
   uint8_t* p = out + n;
   p[0] = r.seq;
-  for (int k = 0; k < 3; ++k) put16(p + 1 + 2 * k, static_cast<uint16_t>(r.position_mm[k]));
+  for (int k = 0; k < 3; ++k) uwb::put_u16(p + 1 + 2 * k, static_cast<uint16_t>(r.position_mm[k]));
   p[7] = r.last_seq;
-  put16(p + 8, r.last_range_mm);
+  uwb::put_u16(p + 8, r.last_range_mm);
   return n + kBroadcastResponsePayload;
 }
 
@@ -99,13 +86,13 @@ size_t encode_broadcast_final(const BroadcastFinal& f, uint8_t src, uint8_t* out
   const size_t n = header(out, src, uwb::kBroadcastId, kBroadcastFinalType);
   uint8_t* p = out + n;
   p[0] = f.seq;
-  put40(p + 1, uwb::wrap40(f.poll_tx));
-  put40(p + 6, uwb::wrap40(f.final_tx));
+  uwb::put_u40(p + 1, uwb::wrap40(f.poll_tx));
+  uwb::put_u40(p + 6, uwb::wrap40(f.final_tx));
   p[11] = f.entry_count;
   p += kBroadcastFinalFixed;
   for (uint8_t i = 0; i < f.entry_count; ++i, p += kBroadcastFinalEntry) {
     p[0] = f.entries[i].ad_id;
-    put40(p + 1, uwb::wrap40(f.entries[i].resp_rx));
+    uwb::put_u40(p + 1, uwb::wrap40(f.entries[i].resp_rx));
   }
   return length;
 }
@@ -131,9 +118,9 @@ BroadcastDecodeStatus decode_broadcast_response(const uint8_t* data, size_t fram
   if (src != nullptr) *src = data[1];
   if (dst != nullptr) *dst = data[2];
   out->seq = p[0];
-  for (int k = 0; k < 3; ++k) out->position_mm[k] = static_cast<int16_t>(get16(p + 1 + 2 * k));
+  for (int k = 0; k < 3; ++k) out->position_mm[k] = static_cast<int16_t>(uwb::get_u16(p + 1 + 2 * k));
   out->last_seq = p[7];
-  out->last_range_mm = get16(p + 8);
+  out->last_range_mm = uwb::get_u16(p + 8);
   return BroadcastDecodeStatus::Ok;
 }
 
@@ -148,13 +135,13 @@ BroadcastDecodeStatus decode_broadcast_final(const uint8_t* data, size_t frame_l
   if (len != kBroadcastFinalFixed + size_t{count} * kBroadcastFinalEntry) return BroadcastDecodeStatus::BadLength;
   if (src != nullptr) *src = data[1];
   out->seq = p[0];
-  out->poll_tx = get40(p + 1);
-  out->final_tx = get40(p + 6);
+  out->poll_tx = uwb::get_u40(p + 1);
+  out->final_tx = uwb::get_u40(p + 6);
   out->entry_count = count;
   const uint8_t* e = p + kBroadcastFinalFixed;
   for (uint8_t i = 0; i < count; ++i, e += kBroadcastFinalEntry) {
     out->entries[i].ad_id = e[0];
-    out->entries[i].resp_rx = get40(e + 1);
+    out->entries[i].resp_rx = uwb::get_u40(e + 1);
   }
   return BroadcastDecodeStatus::Ok;
 }

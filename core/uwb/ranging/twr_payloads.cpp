@@ -3,6 +3,8 @@
 
 #include <cstring>
 
+#include "core/uwb/wire_bytes.hpp"
+
 namespace landloc::uwb {
 namespace {
 
@@ -12,18 +14,6 @@ constexpr uint8_t kResponseLength = 9;
 constexpr uint8_t kFinalLength = 13;
 constexpr uint8_t kResultLength = 5;
 
-void put_u32(uint8_t* p, uint32_t v) {
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<uint8_t>(v >> (8 * i));
-}
-uint32_t get_u32(const uint8_t* p) {
-  return uint32_t{p[0]} | (uint32_t{p[1]} << 8) | (uint32_t{p[2]} << 16) | (uint32_t{p[3]} << 24);
-}
-void put_i16(uint8_t* p, int16_t v) {
-  const auto u = static_cast<uint16_t>(v);
-  p[0] = static_cast<uint8_t>(u);
-  p[1] = static_cast<uint8_t>(u >> 8);
-}
-int16_t get_i16(const uint8_t* p) { return static_cast<int16_t>(uint16_t{p[0]} | (uint16_t{p[1]} << 8)); }
 
 }  // namespace
 
