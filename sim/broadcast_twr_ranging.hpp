@@ -22,8 +22,9 @@ namespace landloc::sim {
 class BroadcastTwrRanging {
  public:
   // ADs first_live … anchors − 1 respond (the live ones after an ASL succession); MD_j has UWB id
-  // first_md_id + j and polls in round j of `mission_drones`.
-  BroadcastTwrRanging(int anchors, int first_live, int mission_drones, uint8_t first_md_id);
+  // first_md_id + j and polls in round j of `mission_drones`. `sealed`: security is on (every
+  // device has a FrameAuth), so the schedule is sealed_broadcast_schedule().
+  BroadcastTwrRanging(int anchors, int first_live, int mission_drones, uint8_t first_md_id, bool sealed = false);
   BroadcastTwrRanging(const BroadcastTwrRanging&) = delete;
   BroadcastTwrRanging& operator=(const BroadcastTwrRanging&) = delete;
 
@@ -56,6 +57,6 @@ class BroadcastTwrRanging {
 
 // The wiring for `config.mode`, or nullptr when it is not broadcast-twr.
 std::unique_ptr<BroadcastTwrRanging> make_broadcast_twr_ranging(const RangingConfig& config, int anchors, int first_live,
-                                                                int mission_drones, uint8_t first_md_id);
+                                                                int mission_drones, uint8_t first_md_id, bool sealed = false);
 
 }  // namespace landloc::sim

@@ -244,7 +244,8 @@ MissionResult run_mission(const MissionConfig& cfg) {
   std::vector<std::unique_ptr<swarm::AnchorDroneRole>> serve(m);
   std::vector<double> ad_energy0(m);
   const std::unique_ptr<TdoaRanging> tdoa = make_tdoa_ranging(cfg.ranging, m, first_live);  // ranging: tdoa
-  const std::unique_ptr<BroadcastTwrRanging> btwr = make_broadcast_twr_ranging(cfg.ranging, m, first_live, n, kFirstMdId);
+  const std::unique_ptr<BroadcastTwrRanging> btwr = make_broadcast_twr_ranging(cfg.ranging, m, first_live, n, kFirstMdId,
+                                                                                   cfg.security.enabled);
   for (int i = first_live; i < m; ++i) {
     if (!lps) {
       const Drone& d = *ad_drones[i];

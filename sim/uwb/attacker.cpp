@@ -6,6 +6,10 @@
 #include <memory>
 #include <string>
 
+#include <Eigen/Dense>
+
+#include "core/swarm/broadcast_twr/broadcast_frames.hpp"
+#include "core/swarm/broadcast_twr/broadcast_schedule.hpp"
 #include "core/swarm/swarm_messages.hpp"
 #include "core/uwb/device_time.hpp"
 #include "core/uwb/ranging/twr_payloads.hpp"
@@ -72,7 +76,12 @@ void Attacker::on_arrival_end(const std::shared_ptr<const Arrival>& arrival) {
   const uint8_t type = static_cast<uint8_t>(t.bytes[3] & ~uwb::kAuthFlag);
   const bool beacon = config_.beacons && type == swarm::kBeaconFrameType;
   if (beacon) hear_beacon(*arrival);
-  if (!beacon && (!uwb::is_known_frame_type(type) || !uwb::is_trusted_frame_type(static_cast<uwb::FrameType>(type)))) return;
+  const bool broadcast_trusted =
+      config_.broadcast && (type == swarm::kBroadcastResponseType || type == swarm::kBroadcastFinalType);
+  if (config_.broadcast && (type == swarm::kBroadcastPollType || type == swarm::kBroadcastResponseType)) {
+    hear_broadcast(*arrival, type);
+  }
+  if (!beacon && !broadcast_trusted && (!uwb::is_known_frame_type(type) || !uwb::is_trusted_frame_type(static_cast<uwb::FrameType>(type)))) return;
   // The first kArchived frames stay (slots kRecent…); later ones cycle through the ring.
   const size_t slot = counters_.recorded < kArchived ? kRecent + counters_.recorded : record_next_;
   recorded_[slot] = t.bytes;
@@ -108,6 +117,10 @@ size_t Attacker::forge(AttackKind kind, uint8_t* out) {
     case AttackKind::ForgeCoordinates: {
       if (config_.beacons) {  // sent after the next beacon heard (send_forged_beacon)
         beacon_forgery_due_ = true;
+        return 0;
+      }
+      if (config_.broadcast) {  // sent in a free slot of the next poll heard (send_forged_response)
+        response_forgery_due_ = true;
         return 0;
       }
       f.src = static_cast<uint8_t>(rng_.next_u64() % anchors);
@@ -219,6 +232,117 @@ void Attacker::send_forged_beacon(uint8_t a) {
   if (n > 0 && config_.authenticated) n = wrong_key_.seal_encoded(bytes, n, sizeof bytes);
   if (n == 0) return;
   send(bytes, n, kAttackerAirKey + static_cast<uint32_t>(AttackKind::ForgeCoordinates), start);
+  ++counters_.sent[static_cast<int>(AttackKind::ForgeCoordinates)];
+}
+
+void Attacker::hear_broadcast(const Arrival& arrival, uint8_t type) {
+  const Transmission& t = *arrival.tx;
+  if (type == swarm::kBroadcastResponseType) {  // which AD answered which MD (sealed or not: the header is plain)
+    const int j = static_cast<int>(t.bytes[2]) - config_.first_md_id;
+    const uint8_t ad = t.bytes[1];
+    if (j < 0 || j >= static_cast<int>(rounds_.size()) || ad >= 16) return;
+    HeardRound& r = rounds_[j];
+    r.current |= 1u << ad;
+    // The payload is in the clear: strip a trailer (it knows the format) and read position and range.
+    uint8_t plain[uwb::kMaxFrameLength] = {};
+    size_t n = t.frame_length;
+    for (size_t i = 0; i < n; ++i) plain[i] = t.bytes[i];
+    if (plain[3] & uwb::kAuthFlag) {
+      if (n < uwb::kMinFrameLength + uwb::kAuthTrailerLength) return;
+      plain[3] = static_cast<uint8_t>(plain[3] & ~uwb::kAuthFlag);
+      n -= uwb::kAuthTrailerLength;
+    }
+    swarm::BroadcastResponse resp;
+    if (swarm::decode_broadcast_response(plain, n, nullptr, nullptr, &resp) != swarm::BroadcastDecodeStatus::Ok ||
+        resp.last_range_mm == swarm::kNoRangeMm) {
+      return;
+    }
+    float p[3];
+    swarm::position_from_mm(resp.position_mm, p);
+    r.ad_position[ad] = Eigen::Vector3d(p[0], p[1], p[2]);
+    r.range_m[ad] = resp.last_range_mm * 1e-3;
+    r.ranged |= 1u << ad;
+    return;
+  }
+  uint8_t src = 0;
+  swarm::BroadcastPoll poll;
+  if (swarm::decode_broadcast_poll(t.bytes.data(), t.frame_length, &src, &poll) != swarm::BroadcastDecodeStatus::Ok) return;
+  const int j = static_cast<int>(src) - config_.first_md_id;
+  if (j < 0 || j >= static_cast<int>(rounds_.size())) return;
+  HeardRound& r = rounds_[j];
+  const bool had = r.had_previous;
+  const uint32_t heard_before = r.current;
+  r.previous = r.current;
+  r.current = 0;
+  r.had_previous = true;
+  if (!response_forgery_due_ || !had) return;
+  // A slot whose AD was silent in this MD's last round: free air at the MD.
+  const uint8_t anchors = config_.anchors == 0 ? 1 : config_.anchors;
+  uint8_t free_ids[32];
+  int count = 0;
+  for (uint8_t id = 0; id < anchors && id < 32; ++id) {
+    if ((heard_before & (1u << id)) == 0) free_ids[count++] = id;
+  }
+  // No free slot, or nothing heard (the MD's first round). Once due, the forgery stays due: the
+  // attacker squats the free slot in every round of every MD (its air is free, it costs nothing).
+  if (count == 0 || count == anchors) return;
+  const uint8_t ad = free_ids[rng_.next_u64() % static_cast<uint64_t>(count)];
+  // That AD's slot, timed as if it stood at the attacker's antenna (broadcast_schedule.hpp; the
+  // sealed schedule when the swarm authenticates, which the attacker sees from the flags).
+  swarm::BroadcastSchedule s;
+  s.anchors = anchors;
+  if (config_.authenticated) s = swarm::sealed_broadcast_schedule(s);
+  const uint32_t length = static_cast<uint32_t>(uwb::kHeaderLength + swarm::kBroadcastResponsePayload +
+                                                (config_.authenticated ? uwb::kAuthTrailerLength : 0) + uwb::kFcsLength);
+  const SimTime start = arrival.rmarker + from_microseconds(s.response_offset_us(ad)) - frame_timing(config_.phy, length).preamble_and_sfd;
+  const uint8_t md = src, seq = poll.seq;
+  queue_.schedule_at(start, [this, md, ad, seq] { send_forged_response(md, ad, seq); });
+}
+
+// Gauss–Newton on the ranges heard (≥ 3 ADs), from above the arena's centre.
+bool Attacker::trilaterate(const HeardRound& r, Eigen::Vector3d* out) const {
+  Eigen::Vector3d x(0.0, 0.0, 0.8);
+  int used = 0;
+  for (int it = 0; it < 10; ++it) {
+    Eigen::Matrix3d h = Eigen::Matrix3d::Identity() * 1e-6;
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    used = 0;
+    for (int id = 0; id < 16; ++id) {
+      if (((r.ranged & r.previous) & (1u << id)) == 0) continue;  // heard in the last round: fresh
+      const Eigen::Vector3d d = x - r.ad_position[id];
+      const double n = d.norm();
+      if (n < 1e-6) continue;
+      const Eigen::Vector3d jac = d / n;
+      h += jac * jac.transpose();
+      g += jac * (r.range_m[id] - n);
+      ++used;
+    }
+    if (used < 3) return false;
+    x += h.ldlt().solve(g);
+  }
+  if (!x.allFinite()) return false;
+  *out = x;
+  return true;
+}
+
+void Attacker::send_forged_response(uint8_t md, uint8_t ad, uint8_t seq) {
+  swarm::BroadcastResponse r;
+  r.seq = seq;
+  const Eigen::Vector3d fake(3.5, -3.0, 0.0);  // one false point: consistent ranges to it
+  for (int k = 0; k < 3; ++k) r.position_mm[k] = static_cast<int16_t>(std::lround(fake[k] * 1000.0));
+  // The MD takes a returned range only for its previous round (seq − 1).
+  r.last_seq = static_cast<uint8_t>(seq - 1);
+  const int j = static_cast<int>(md) - config_.first_md_id;
+  Eigen::Vector3d p_md(0.0, 0.0, 0.8);  // without ranges to trilaterate, the arena's centre
+  if (j >= 0 && j < static_cast<int>(rounds_.size())) trilaterate(rounds_[j], &p_md);
+  // The range from a point 1 m off the MD (not a constant offset, which the EKF's per-anchor
+  // range bias would take up): as the MD flies, the false geometry pulls its estimate that way.
+  r.last_range_mm = static_cast<uint16_t>(std::lround((fake - (p_md + Eigen::Vector3d(0.7, 0.7, 0.0))).norm() * 1000.0));
+  uint8_t bytes[uwb::kMaxFrameLength];
+  size_t n = swarm::encode_broadcast_response(r, ad, md, bytes, sizeof bytes);
+  if (n > 0 && config_.authenticated) n = wrong_key_.seal_encoded(bytes, n, sizeof bytes);
+  if (n == 0) return;
+  send(bytes, n, kAttackerAirKey + static_cast<uint32_t>(AttackKind::ForgeCoordinates), queue_.now());
   ++counters_.sent[static_cast<int>(AttackKind::ForgeCoordinates)];
 }
 

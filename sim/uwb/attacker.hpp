@@ -16,6 +16,16 @@
 // every listener's receiver is still on), its timestamps chosen so that the TDoA an MD forms is the one
 // an AD standing at the false point would give at the arena's centre: plausible enough for the
 // EKF's gate, and it re-times the ADs above B when B is below them (beacon_anchor.hpp).
+// In `ranging: {mode: broadcast-twr}` (`broadcast`) it records the ADs' responses and the MDs'
+// finals (the mode's trusted frames) and forges responses in place of coordinate polls: on an MD's
+// poll it answers under the id of a real AD whose response it did not hear in that MD's previous
+// round (a failed or absent AD leaves its slot free; a slot in use would only collide), in that
+// AD's slot, announcing a point 3–4 m off, for the MD's previous round, so the MD fuses it
+// (broadcast_initiator.cpp). The range it returns is made to pass the EKF's gate: the genuine
+// responses carry, in the clear (sealed frames are authenticated, not encrypted), each AD's
+// position and its range to that MD, so it trilaterates the MD and returns the distance from
+// there to its false point, 1 m short (a pull toward that point); once a forgery is due it squats the
+// free slot in every round of every MD.
 // A replay of a frame that a receiver never got (lost, collided) before the sender's next frame
 // reached it carries a fresh counter and is accepted: its content is genuine, only late. A
 // counter cannot tell late from fresh without a shared time; see README "Security".
@@ -55,6 +65,7 @@ struct AttackerConfig {
   uint8_t mission_drones = 4;
   bool authenticated = true;            // forgeries carry a trailer under the attacker's own key
   bool beacons = false;                 // the swarm beacons (ranging mode tdoa): forge beacons
+  bool broadcast = false;               // broadcast DS-TWR (ranging mode broadcast-twr): forge responses
   PhyConfig phy{};
 };
 
@@ -97,6 +108,8 @@ class Attacker final : public AirReceiver {
   void hear_beacon(const Arrival& arrival);
   void send_forged_beacon(uint8_t heard_id);
   size_t finish_forgery(const uwb::Frame& frame, uint8_t* out);
+  void hear_broadcast(const Arrival& arrival, uint8_t type);
+  void send_forged_response(uint8_t md, uint8_t ad, uint8_t seq);
 
   EventQueue& queue_;
   Medium& medium_;
@@ -129,6 +142,19 @@ class Attacker final : public AirReceiver {
   };
   std::array<HeardBeacon, swarm::kMaxBeaconAnchors> heard_{};
   bool beacon_forgery_due_ = false;
+  // Broadcast mode: per MD (index from first_md_id), the AD ids heard answering its current and its
+  // previous round, and whether a previous round was heard at all.
+  struct HeardRound {
+    uint32_t current = 0, previous = 0;
+    bool had_previous = false;
+    // The latest position and returned range of each AD (index = AD id < 16) to this MD.
+    std::array<Eigen::Vector3d, 16> ad_position{};
+    std::array<double, 16> range_m{};
+    uint32_t ranged = 0;  // bit id: range_m[id] is set
+  };
+  bool trilaterate(const HeardRound& r, Eigen::Vector3d* out) const;
+  std::array<HeardRound, 32> rounds_{};
+  bool response_forgery_due_ = false;
   AttackerCounters counters_{};
 };
 

@@ -175,10 +175,55 @@ TEST(Attacker, WithoutSecurityForgedBeaconsMoveTheMds) {
   EXPECT_GT(attacked, 1.5 * twin) << "attacked " << attacked << " m vs twin " << twin << " m";
 }
 
+// Broadcast DS-TWR (`ranging: {mode: broadcast-twr}`): responses and finals are sealed and
+// verified; the attacker replays them and squats the slot of a dead AD (AD3) with forged responses
+// under its id (a false position, a range trilaterated to pass the EKF's gate).
+TEST(Attacker, SecuredBroadcastTwrActsOnNoForgedOrReplayedFrame) {
+  const Flown f = fly("attacker_broadcast_secured");
+  ASSERT_TRUE(f.attacked.error.empty()) << f.attacked.error;
+  ASSERT_TRUE(f.twin.error.empty()) << f.twin.error;
+  const SecurityOutcome& s = f.attacked.security;
+  ASSERT_TRUE(s.attacker_active);
+  EXPECT_GT(f.attacked.sim_seconds, kClockWrapS);
+  EXPECT_GT(s.attacker.sent[static_cast<int>(AttackKind::Replay)], 500u);
+  EXPECT_GT(s.attacker.sent[static_cast<int>(AttackKind::ForgeCoordinates)], 1000u);
+  EXPECT_EQ(s.forgeries_taken, 0u) << "a role used a forged response or final";
+  EXPECT_EQ(s.attacker_taken, 0u);
+  EXPECT_EQ(s.attacker_accepted, 0u);
+  EXPECT_EQ(forged_ranges(f.attacked), 0);
+  EXPECT_EQ(s.false_rejections, 0u);
+  EXPECT_EQ(f.twin.security.false_rejections, 0u);
+  uint64_t twin_rejected = 0;
+  for (uint64_t r : f.twin.security.rejected) twin_rejected += r;
+  EXPECT_EQ(twin_rejected, 0u) << "the attacker-free twin rejected a genuine frame";
+  EXPECT_GT(rejected(s, uwb::AuthReject::BadMac), 1000u);
+  EXPECT_GT(rejected(s, uwb::AuthReject::Replay), 20u);
+  EXPECT_GT(f.twin.security.sealed, 10000u);
+  EXPECT_TRUE(s.rebooted);
+  ::testing::Test::RecordProperty("replays_of_unseen_frames_accepted", std::to_string(s.replays_accepted));
+  expect_l_rmse_within_5_percent("attacker_broadcast_secured");
+}
+
+// Without security the MDs take its forged responses and fuse ranges to its false anchor point.
+// The EKF (per-anchor range bias, innovation gate, three genuine ADs) contains the damage: the
+// l-RMSE grows by a few per cent only (README "Security"), so what this asserts is the fusion.
+TEST(Attacker, WithoutSecurityForgedBroadcastResponsesAreFused) {
+  const Flown f = fly("attacker_broadcast_unsecured");
+  ASSERT_TRUE(f.attacked.error.empty()) << f.attacked.error;
+  ASSERT_TRUE(f.twin.error.empty()) << f.twin.error;
+  const SecurityOutcome& s = f.attacked.security;
+  EXPECT_FALSE(s.enabled);
+  EXPECT_GT(s.forgeries_taken, 1000u);
+  EXPECT_GT(forged_ranges(f.attacked), 1000);
+  EXPECT_EQ(forged_ranges(f.twin), 0);
+  ::testing::Test::RecordProperty("l_rmse_attacked_m", std::to_string(l_rmse(f.attacked)));
+  ::testing::Test::RecordProperty("l_rmse_twin_m", std::to_string(l_rmse(f.twin)));
+}
+
 // Issue 18: 0 false rejections over whole missions, 30 % packet loss, the 40-bit clock wrap and
 // AD0's reboot (its next epoch) included, in both ranging modes, with and without the attacker.
 TEST(Attacker, NoGenuineFrameIsRejectedUnder30PercentLossWrapAndReboot) {
-  for (const char* name : {"attacker_secured", "attacker_tdoa_secured"}) {
+  for (const char* name : {"attacker_secured", "attacker_tdoa_secured", "attacker_broadcast_secured"}) {
     const ScenarioResult sc = load_scenario(std::string(LANDLOC_SOURCE_DIR) + "/scenarios/faults/" + name + ".yaml");
     ASSERT_TRUE(sc.ok) << sc.error;
     MissionConfig c = sc.config;

@@ -70,8 +70,16 @@ void BroadcastInitiatorRole::on_other_poll(const uwb::RadioEvent& event, uint64_
 void BroadcastInitiatorRole::on_response(const uwb::RadioEvent& event) {
   uint8_t src = 0, dst = 0;
   BroadcastResponse r;
-  if (decode_broadcast_response(event.data, event.frame_length, &src, &dst, &r) != BroadcastDecodeStatus::Ok ||
-      dst != id() || r.seq != seq_) {
+  uint8_t plain[uwb::kMaxFrameLength];
+  size_t plain_length = 0;
+  const BroadcastOpen opened = open_broadcast(auth_, kBroadcastResponseType, event.data, event.frame_length, plain, &plain_length);
+  if (opened == BroadcastOpen::Rejected) {
+    ++counters_.frames_rejected;
+    return;
+  }
+  if (opened != BroadcastOpen::Ok ||
+      decode_broadcast_response(plain, plain_length, &src, &dst, &r) != BroadcastDecodeStatus::Ok || dst != id() ||
+      r.seq != seq_) {
     ++counters_.frames_ignored;
     return;
   }
@@ -87,6 +95,7 @@ void BroadcastInitiatorRole::on_response(const uwb::RadioEvent& event) {
   heard_[heard_count_].resp_rx = event.timestamp_ticks;
   ++heard_count_;
   ++counters_.responses;
+  ++counters_.frames_used;
   // The range this AD measured in our previous round, if that round had its final.
   if (r.last_range_mm == kNoRangeMm || !prev_final_sent_ || r.last_seq != prev_seq_) return;
   uwb::RangeResult out;
@@ -128,7 +137,8 @@ uwb::TimeoutUs BroadcastInitiatorRole::program_poll(uwb::Radio& radio) {
   tx.wait_for_response = true;
   tx.rx_delay_uus = 0;
   tx.rx_timeout_uus = static_cast<uint16_t>(
-      (s.response_offset_us(static_cast<uint8_t>(s.anchors - 1)) + frame_tail_us(kResponseBytes) + config_.guard_us) * 1000u / 1026u);
+      (s.response_offset_us(static_cast<uint8_t>(s.anchors - 1)) + frame_tail_us(broadcast_air_bytes(kResponseBytes, auth_ != nullptr)) +
+       config_.guard_us) * 1000u / 1026u);
   if (length == 0 || radio.transmit(tx) != uwb::RadioStatus::Ok) {
     ++counters_.tx_refused;
     return end_round(radio, false);
@@ -147,7 +157,8 @@ uwb::TimeoutUs BroadcastInitiatorRole::collect(uwb::Radio& radio) {
   const BroadcastSchedule& s = config_.schedule;
   const uint64_t now = radio.device_time_ticks();
   const uint64_t window_end = uwb::add40(
-      planned_, ticks(s.response_offset_us(static_cast<uint8_t>(s.anchors - 1)) + frame_tail_us(kResponseBytes) + config_.guard_us));
+      planned_, ticks(s.response_offset_us(static_cast<uint8_t>(s.anchors - 1)) +
+                      frame_tail_us(broadcast_air_bytes(kResponseBytes, auth_ != nullptr)) + config_.guard_us));
   const int64_t left_us = ticks_to_us(uwb::diff40(window_end, now));
   if (heard_count_ < s.anchors && left_us > 1) {
     radio.receive(static_cast<uint16_t>(left_us > 0xFFFF ? 0xFFFF : left_us));
@@ -170,7 +181,7 @@ uwb::TimeoutUs BroadcastInitiatorRole::program_final(uwb::Radio& radio) {
   f.entry_count = heard_count_;
   for (uint8_t h = 0; h < heard_count_; ++h) f.entries[h] = heard_[h];
   uint8_t bytes[uwb::kMaxFrameLength];
-  const size_t length = encode_broadcast_final(f, id(), bytes, sizeof bytes);
+  const size_t length = seal_broadcast(auth_, bytes, encode_broadcast_final(f, id(), bytes, sizeof bytes), sizeof bytes);
   uwb::TxRequest tx;
   tx.data = bytes;
   tx.length = static_cast<uint16_t>(length);
@@ -295,7 +306,7 @@ uwb::TimeoutUs BroadcastInitiatorRole::on_event(uwb::Radio& radio, const uwb::Ra
     case uwb::RadioEventType::RxGood: {
       const uint8_t type = usl_type_of(event.data, event.frame_length);
       if (phase_ == Phase::Collecting) {
-        if (type == kBroadcastResponseType) {
+        if ((type & static_cast<uint8_t>(~uwb::kAuthFlag)) == kBroadcastResponseType) {
           on_response(event);
         } else {
           ++counters_.frames_ignored;

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 
+#include "core/swarm/broadcast_twr/broadcast_auth.hpp"
 #include "core/swarm/broadcast_twr/broadcast_frames.hpp"
 #include "core/swarm/broadcast_twr/broadcast_schedule.hpp"
 #include "core/uwb/node.hpp"
@@ -46,6 +47,8 @@ struct BroadcastInitiatorCounters {
   uint32_t retimed = 0;            // rounds timed from another MD's poll
   uint32_t resyncs = 0;            // whole cycles listened to find the schedule again
   uint32_t frames_ignored = 0;     // foreign, malformed, other MDs' responses/finals
+  uint32_t frames_used = 0;        // responses taken into a round (what the MD acted on)
+  uint32_t frames_rejected = 0;    // responses that failed authentication (reasons: the FrameAuth's counters)
 };
 
 class BroadcastInitiatorRole final : public uwb::EventHandler {
@@ -54,6 +57,11 @@ class BroadcastInitiatorRole final : public uwb::EventHandler {
   // Each range arrives as a RangeResult with the AD's announced position; local_is_initiator is
   // false because the AD measured it (the MD only receives it), as in the paper's TDMA mode.
   void set_observer(uwb::RangingObserver* observer) { observer_ = observer; }
+
+  // Frame authentication (broadcast_auth.hpp; nullptr: off): the final goes out sealed, only
+  // verified responses are taken (their RX time into the final, their range to the observer).
+  // The schedule must then be sealed_broadcast_schedule().
+  void set_auth(uwb::FrameAuth* auth) { auth_ = auth; }
 
   uwb::TimeoutUs start(uwb::Radio& radio);
   void stop(uwb::Radio& radio);
@@ -80,6 +88,7 @@ class BroadcastInitiatorRole final : public uwb::EventHandler {
 
   BroadcastInitiatorConfig config_;
   uwb::RangingObserver* observer_ = nullptr;
+  uwb::FrameAuth* auth_ = nullptr;
   bool running_ = false;
   bool ever_polled_ = false;
   Phase phase_ = Phase::Listening;

@@ -12,6 +12,8 @@ namespace {
 constexpr uint32_t kResponseBytes = uwb::kHeaderLength + kBroadcastResponsePayload + uwb::kFcsLength;
 constexpr uint32_t kFinalBytesMax = uwb::kHeaderLength + kBroadcastFinalFixed + kMaxBroadcastAnchors * kBroadcastFinalEntry +
                                     uwb::kFcsLength;
+// A sealed final of 16 ADs: 4 + 12 + 96 + 12 (trailer) + 2 = 126 bytes, within the 127 of a frame.
+static_assert(kFinalBytesMax + uwb::kAuthTrailerLength <= uwb::kMaxFrameLength, "a sealed final of 16 ADs fits a frame");
 // A round left hanging (no TxDone, no final, no receiver timeout) is abandoned this long after
 // the final was due: every wait has a bound.
 constexpr uint32_t kRoundWatchdogUs = 1000;
@@ -62,10 +64,11 @@ void BroadcastResponderRole::on_poll(uwb::Radio& radio, const uwb::RadioEvent& e
   r.last_seq = last_seq_[j];
   r.last_range_mm = last_range_mm_[j];
   uint8_t bytes[uwb::kMaxFrameLength];
-  const size_t length = encode_broadcast_response(r, id(), md, bytes, sizeof bytes);
+  const size_t length = seal_broadcast(auth_, bytes, encode_broadcast_response(r, id(), md, bytes, sizeof bytes), sizeof bytes);
+  const bool sealed = auth_ != nullptr;
   // The receiver comes back (hardware-timed, W4R) guard_us before the final's preamble.
   const int64_t to_final_us = static_cast<int64_t>(s.final_offset_us()) - s.response_offset_us(config_.index) -
-                              frame_tail_us(kResponseBytes) - kPreambleAndSfdUs - config_.guard_us;
+                              frame_tail_us(broadcast_air_bytes(kResponseBytes, sealed)) - kPreambleAndSfdUs - config_.guard_us;
   uwb::TxRequest tx;
   tx.data = bytes;
   tx.length = static_cast<uint16_t>(length);
@@ -73,11 +76,13 @@ void BroadcastResponderRole::on_poll(uwb::Radio& radio, const uwb::RadioEvent& e
   tx.tx_time_ticks = planned;
   tx.wait_for_response = true;
   tx.rx_delay_uus = to_final_us > 0 ? static_cast<uint32_t>(to_final_us * 1000 / 1026) : 0;  // 1 uus ≈ 1.026 µs
-  tx.rx_timeout_uus = static_cast<uint16_t>(2 * config_.guard_us + kPreambleAndSfdUs + frame_tail_us(kFinalBytesMax));
+  tx.rx_timeout_uus = static_cast<uint16_t>(2 * config_.guard_us + kPreambleAndSfdUs +
+                                            frame_tail_us(broadcast_air_bytes(kFinalBytesMax, sealed)));
   if (length == 0 || radio.transmit(tx) != uwb::RadioStatus::Ok) {
     ++counters_.tx_refused;
     return;
   }
+  ++counters_.frames_used;
   phase_ = Phase::Responding;
   round_md_ = md;
   round_seq_ = poll.seq;
@@ -94,6 +99,7 @@ void BroadcastResponderRole::on_final(const uwb::RadioEvent& event, const Broadc
     ++counters_.finals_missed;  // another round's final, or the MD never heard our response
     return;
   }
+  ++counters_.frames_used;
   BroadcastRoundTimes t;
   t.poll_tx = f.poll_tx;
   t.resp_rx = e->resp_rx;
@@ -137,17 +143,23 @@ uwb::TimeoutUs BroadcastResponderRole::on_event(uwb::Radio& radio, const uwb::Ra
         if (phase_ == Phase::Responding) return timeout_until(round_deadline_, now);
         return listen(radio);
       }
-      if (type == kBroadcastFinalType && j >= 0 && phase_ == Phase::AwaitingFinal) {
+      bool rejected = false;
+      if ((type & static_cast<uint8_t>(~uwb::kAuthFlag)) == kBroadcastFinalType && j >= 0 && phase_ == Phase::AwaitingFinal) {
+        uint8_t plain[uwb::kMaxFrameLength];
+        size_t plain_length = 0;
+        const BroadcastOpen opened = open_broadcast(auth_, kBroadcastFinalType, event.data, event.frame_length, plain, &plain_length);
+        rejected = opened == BroadcastOpen::Rejected;
         BroadcastFinal f;
-        if (decode_broadcast_final(event.data, event.frame_length, nullptr, &f) == BroadcastDecodeStatus::Ok) {
-          on_final(event, f, event.data[1]);
+        if (opened == BroadcastOpen::Ok && decode_broadcast_final(plain, plain_length, nullptr, &f) == BroadcastDecodeStatus::Ok) {
+          on_final(event, f, plain[1]);
           return listen(radio);
         }
       }
-      ++counters_.frames_ignored;
+      ++(rejected ? counters_.frames_rejected : counters_.frames_ignored);
       // A frame in the final's window that is not the final: the window continues to its end.
       if (phase_ == Phase::AwaitingFinal && uwb::diff40(round_deadline_, now) > 0) {
-        radio.receive(static_cast<uint16_t>(2 * config_.guard_us + kPreambleAndSfdUs + frame_tail_us(kFinalBytesMax)));
+        radio.receive(static_cast<uint16_t>(2 * config_.guard_us + kPreambleAndSfdUs +
+                                            frame_tail_us(broadcast_air_bytes(kFinalBytesMax, auth_ != nullptr))));
         return timeout_until(round_deadline_, now);
       }
       return listen(radio);

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 
+#include "core/swarm/broadcast_twr/broadcast_auth.hpp"
 #include "core/swarm/broadcast_twr/broadcast_frames.hpp"
 #include "core/swarm/broadcast_twr/broadcast_schedule.hpp"
 #include "core/uwb/node.hpp"
@@ -38,6 +39,8 @@ struct BroadcastResponderCounters {
   uint32_t finals_missed = 0;   // no final (or none naming us) after our response
   uint32_t bad_timestamps = 0;  // a final whose intervals cannot belong to the round
   uint32_t frames_ignored = 0;  // foreign, malformed, or from outside the swarm
+  uint32_t frames_used = 0;     // polls answered and finals ranged from (what the AD acted on)
+  uint32_t frames_rejected = 0; // finals that failed authentication (reasons: the FrameAuth's counters)
 };
 
 class BroadcastResponderRole final : public uwb::EventHandler {
@@ -45,6 +48,9 @@ class BroadcastResponderRole final : public uwb::EventHandler {
   explicit BroadcastResponderRole(const BroadcastResponderConfig& config) : config_(config) {}
 
   bool set_position(const float position_m[3]);
+  // Frame authentication (broadcast_auth.hpp; nullptr: off): responses go out sealed, only
+  // verified finals are ranged from. The schedule must then be sealed_broadcast_schedule().
+  void set_auth(uwb::FrameAuth* auth) { auth_ = auth; }
   uwb::TimeoutUs start(uwb::Radio& radio);
   void stop(uwb::Radio& radio);
   bool running() const { return running_; }
@@ -63,6 +69,7 @@ class BroadcastResponderRole final : public uwb::EventHandler {
   int md_index(uint8_t id) const;
 
   BroadcastResponderConfig config_;
+  uwb::FrameAuth* auth_ = nullptr;
   bool running_ = false;
   Phase phase_ = Phase::Listening;
   int16_t position_mm_[3] = {0, 0, 0};

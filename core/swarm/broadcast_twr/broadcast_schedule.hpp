@@ -67,4 +67,30 @@ constexpr uint32_t frame_tail_us(uint32_t bytes_with_fcs) {
 // Start of a frame → its RMARKER: PLEN 128 + SFD 8 symbols of 1017.63 ns (REFERENCE.md §3).
 inline constexpr uint32_t kPreambleAndSfdUs = 139;
 
+// With frame authentication on (broadcast_auth.hpp: response and final sealed, 12 bytes more each)
+// the schedule grows, and only then: the airtime, and the MCU time of the MACs (bench/results.json
+// → mcu_instructions at 168 MHz: one AES block per started 16 bytes of header + payload +
+// freshness; a 1-block poll seal 4 521 instructions ≈ 27 µs, a 3-block beacon 12 949 ≈ 77 µs, so
+// ≈ 4 200 per further block; the response is 2 blocks ≈ 8 700 ≈ 52 µs to seal or verify, a 4-AD
+// final 3 blocks ≈ 77 µs; interpolated from the measured counts, a lower bound at 1 instruction
+// per cycle). The simulator gives the MCU no computing time; these are what the firmware needs:
+// - reply 380 µs: the AD seals its response in the turnaround: 37 + 150 + 52 + 139 = 378 µs;
+// - stagger 350 µs: a sealed response (28 B) ends 57 µs after its RMARKER: 57 + 150 + 139 = 346 µs
+//   (the MD re-arms its receiver first and verifies the response, ≈ 52 µs, in the gap after);
+// - final gap 480 µs: the last response's tail, the handler, its verification (a forged response
+//   must not take an AD's entry in the final), the final's seal: 57 + 150 + 52 + 77 + 139 = 475 µs;
+//   + 10 µs per AD above 4 (a 6-byte entry is 3/8 of a block, ≈ 10 µs of seal);
+// - 390 µs from the final to the next poll: a sealed 4-AD final (54 B) ends 90 µs after its
+//   RMARKER: 90 + 150 + 139 = 379 µs (the AD re-arms before verifying it, ≈ 81 µs).
+// A 4-AD round: 2.30 ms instead of 2.07 (+11.1 %): 8 MDs poll every 18.4 ms, 54.3 rounds and 217
+// ranges per second each (241 without security).
+constexpr BroadcastSchedule sealed_broadcast_schedule(BroadcastSchedule s) {
+  s.reply_us = s.reply_us > 380 ? s.reply_us : 380;
+  s.stagger_us = s.stagger_us > 350 ? s.stagger_us : 350;
+  const uint32_t gap = 480u + (s.anchors > 4 ? 10u * (s.anchors - 4u) : 0u);
+  s.final_gap_us = s.final_gap_us > gap ? s.final_gap_us : gap;
+  s.after_final_us = s.after_final_us > 390 ? s.after_final_us : 390;
+  return s;
+}
+
 }  // namespace landloc::swarm
