@@ -56,7 +56,7 @@ TEST(LogFlyingState, AgreesWithTheSupervisorOnSimulatedLogs) {
       return uint64_t{0};
     };
     const int64_t lag_us = static_cast<int64_t>(first_flying(detected)) - static_cast<int64_t>(first_flying(truth));
-    ::testing::Test::RecordProperty("takeoff_lag_s_md" + std::to_string(k), std::to_string(lag_us * 1e-6));
+    ::testing::Test::RecordProperty("takeoff_lag_s_md" + std::to_string(k), std::to_string(static_cast<double>(lag_us) * 1e-6));
     EXPECT_GE(lag_us, -100000);
     EXPECT_LT(lag_us, 1000000);
   }

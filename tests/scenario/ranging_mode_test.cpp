@@ -101,7 +101,7 @@ TEST_P(RangingModeFaults, MissionsUnderFaultsDoNotDiverge) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, RangingModeFaults, ::testing::Values(RangingMode::Tdoa, RangingMode::BroadcastTwr),
-                         [](const auto& info) { return info.param == RangingMode::Tdoa ? std::string("tdoa") : std::string("broadcast_twr"); });
+                         [](const auto& param_info) { return param_info.param == RangingMode::Tdoa ? std::string("tdoa") : std::string("broadcast_twr"); });
 
 TEST(RangingMode, BroadcastTwrMissionLocalizesAtAQuarterKilohertzPerMd) {
   MissionConfig c;
