@@ -24,20 +24,10 @@ bool BeaconAnchorRole::set_position(const float position_m[3]) {
   return true;
 }
 
-bool BeaconAnchorRole::listen(uwb::Radio& radio) {
-  if (phase_ == Phase::Asleep) {
-    radio.wake();
-    phase_ = Phase::Waking;
-  }
-  if (!rx_on_) rx_on_ = radio.receive(0) == uwb::RadioStatus::Ok;  // Busy while still waking up
-  if (rx_on_) phase_ = Phase::Listening;
-  return rx_on_;
-}
-
 uwb::TimeoutUs BeaconAnchorRole::manage_receiver(uwb::Radio& radio, uwb::TimeoutUs next) {
   if (!running_ || tx_programmed_) return next;  // a programmed TX holds the transceiver
   const auto earlier = [next](uwb::TimeoutUs t) { return t < next ? t : next; };
-  if (!config_.duty_cycled || !ever_sent_) return listen(radio) ? next : earlier(config_.wake_up_us);
+  if (!config_.duty_cycled || !ever_sent_) return rx_.listen(radio) ? next : earlier(config_.wake_up_us);
   const BeaconSchedule& s = config_.schedule;
   const uint64_t now = radio.device_time_ticks();
   const int64_t cycle = static_cast<int64_t>(us_to_ticks(s.cycle_us));
@@ -52,23 +42,13 @@ uwb::TimeoutUs BeaconAnchorRole::manage_receiver(uwb::Radio& radio, uwb::Timeout
   const uint64_t wake_at = uwb::add40(listen_from, -wake);
   uint64_t until = 0;
   if (uwb::diff40(last_burst_end, now) > 0 || uwb::diff40(now, listen_from) >= -kDueTicks) {
-    if (!listen(radio)) return earlier(config_.wake_up_us);
+    if (!rx_.listen(radio)) return earlier(config_.wake_up_us);
     until = uwb::diff40(last_burst_end, now) > 0 ? last_burst_end : uwb::add40(next_burst, burst);
   } else if (uwb::diff40(now, wake_at) >= -kDueTicks) {
-    if (phase_ == Phase::Asleep) {
-      radio.wake();
-    } else if (phase_ == Phase::Listening) {
-      radio.idle();
-    }
-    rx_on_ = false;
-    phase_ = Phase::Waking;
+    rx_.prepare(radio);
     until = listen_from;
   } else {
-    if (phase_ != Phase::Asleep) {
-      radio.sleep();
-      rx_on_ = false;
-      phase_ = Phase::Asleep;
-    }
+    rx_.sleep(radio);
     until = wake_at;
   }
   return earlier(timeout_until(until, now));
@@ -79,8 +59,7 @@ uwb::TimeoutUs BeaconAnchorRole::start(uwb::Radio& radio) {
   if (auth_ != nullptr && config_.schedule.anchors > kMaxSealedBeaconAnchors) return uwb::kNoTimeout;  // entries would not fit
   running_ = true;
   ever_sent_ = tx_programmed_ = false;
-  rx_on_ = false;
-  phase_ = Phase::Listening;
+  rx_.reset();
   timing_index_ = kNone;
   const uint64_t now = radio.device_time_ticks();
   // Listen one whole cycle before claiming a slot of our own.
@@ -91,7 +70,8 @@ uwb::TimeoutUs BeaconAnchorRole::start(uwb::Radio& radio) {
 
 void BeaconAnchorRole::stop(uwb::Radio& radio) {
   running_ = false;
-  tx_programmed_ = rx_on_ = false;
+  tx_programmed_ = false;
+  rx_.stopped();
   radio.idle();
 }
 
@@ -138,7 +118,7 @@ void BeaconAnchorRole::on_frame(uwb::Radio& radio, const uwb::RadioEvent& event)
 uwb::TimeoutUs BeaconAnchorRole::on_event(uwb::Radio& radio, const uwb::RadioEvent& event) {
   if (!running_) return uwb::kNoTimeout;
   // After a TX or a reception the DW1000's receiver is off; a software timeout leaves it as it was.
-  if (event.type != uwb::RadioEventType::SoftwareTimeout) rx_on_ = false;
+  if (event.type != uwb::RadioEventType::SoftwareTimeout) rx_.stopped();
   switch (event.type) {
     case uwb::RadioEventType::TxDone:
       tx_programmed_ = false;
@@ -171,7 +151,8 @@ uwb::TimeoutUs BeaconAnchorRole::act(uwb::Radio& radio) {
       return timeout_until(uwb::add40(planned_ticks_, static_cast<int64_t>(us_to_ticks(kTxWatchdogUs))), now);
     }
     radio.idle();
-    tx_programmed_ = rx_on_ = false;
+    tx_programmed_ = false;
+    rx_.stopped();
     ++counters_.slots_missed;
     planned_ticks_ = uwb::add40(planned_ticks_, cycle);
   }
@@ -202,13 +183,13 @@ uwb::TimeoutUs BeaconAnchorRole::act(uwb::Radio& radio) {
     ranger_.forget_sent(seq_);
     ++counters_.tx_refused;
     planned_ticks_ = uwb::add40(planned_ticks_, cycle);
-    rx_on_ = false;  // a refused TX has turned the receiver off
+    rx_.stopped();  // a refused TX has turned the receiver off
     return timeout_until(uwb::add40(planned_ticks_, -lead), now);
   }
   if (observer_ != nullptr) observer_->on_beacon_heard(id(), beacon);
   ++seq_;
   tx_programmed_ = true;
-  rx_on_ = false;
+  rx_.stopped();
   return timeout_until(uwb::add40(planned_ticks_, static_cast<int64_t>(us_to_ticks(kTxWatchdogUs))), now);
 }
 

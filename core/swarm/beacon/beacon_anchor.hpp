@@ -15,6 +15,7 @@
 #include "core/swarm/beacon/beacon_auth.hpp"
 #include "core/swarm/beacon/beacon_frame.hpp"
 #include "core/swarm/beacon/beacon_ranging.hpp"
+#include "core/swarm/beacon/beacon_receiver.hpp"
 #include "core/swarm/beacon/beacon_schedule.hpp"
 #include "core/uwb/node.hpp"
 #include "core/uwb/radio.hpp"
@@ -87,7 +88,6 @@ class BeaconAnchorRole final : public uwb::EventHandler {
   void plan_from(uint8_t j, uint64_t rx_ticks, uint64_t now);
   uwb::TimeoutUs act(uwb::Radio& radio);
   uwb::TimeoutUs manage_receiver(uwb::Radio& radio, uwb::TimeoutUs next);
-  bool listen(uwb::Radio& radio);
 
   BeaconAnchorConfig config_;
   BeaconRanger ranger_;
@@ -97,9 +97,7 @@ class BeaconAnchorRole final : public uwb::EventHandler {
   bool running_ = false;
   bool ever_sent_ = false;
   bool tx_programmed_ = false;
-  enum class Phase : uint8_t { Listening, Asleep, Waking };
-  Phase phase_ = Phase::Listening;
-  bool rx_on_ = false;
+  BeaconReceiver rx_;
   uint8_t seq_ = 0;
   uint64_t planned_ticks_ = 0;      // RMARKER of the next beacon, own device time
   uint8_t timing_index_ = 0xFF;     // lowest AD index heard since our last beacon (0xFF: none)

@@ -10,14 +10,13 @@ namespace landloc::swarm {
 uwb::TimeoutUs BeaconListenerRole::start(uwb::Radio& radio) {
   running_ = true;
   synced_ = false;
-  phase_ = Phase::Listening;
-  rx_on_ = false;
+  rx_.reset();
   return schedule_radio(radio);
 }
 
 void BeaconListenerRole::stop(uwb::Radio& radio) {
   running_ = false;
-  rx_on_ = false;
+  rx_.stopped();
   radio.idle();
 }
 
@@ -42,18 +41,8 @@ void BeaconListenerRole::on_frame(const uwb::RadioEvent& event) {
   silent_cycles_ = 0;
 }
 
-bool BeaconListenerRole::listen(uwb::Radio& radio) {
-  if (phase_ == Phase::Asleep) {
-    radio.wake();
-    phase_ = Phase::Waking;
-  }
-  if (!rx_on_) rx_on_ = radio.receive(0) == uwb::RadioStatus::Ok;  // Busy while still waking up
-  if (rx_on_) phase_ = Phase::Listening;
-  return rx_on_;
-}
-
 uwb::TimeoutUs BeaconListenerRole::schedule_radio(uwb::Radio& radio) {
-  if (!config_.duty_cycled || !synced_) return listen(radio) ? uwb::kNoTimeout : config_.wake_up_us;
+  if (!config_.duty_cycled || !synced_) return rx_.listen(radio) ? uwb::kNoTimeout : config_.wake_up_us;
   const BeaconSchedule& s = config_.schedule;
   const uint64_t now = radio.device_time_ticks();
   const int64_t cycle = static_cast<int64_t>(us_to_ticks(s.cycle_us));
@@ -74,26 +63,15 @@ uwb::TimeoutUs BeaconListenerRole::schedule_radio(uwb::Radio& radio) {
   const uint64_t listen_from = uwb::add40(burst_start_, -guard);
   const uint64_t listen_to = uwb::add40(burst_start_, burst);
   if (uwb::diff40(now, listen_from) >= -kDueTicks) {
-    if (!listen(radio)) return config_.wake_up_us;
+    if (!rx_.listen(radio)) return config_.wake_up_us;
     return timeout_until(listen_to, now);
   }
   const uint64_t wake_at = uwb::add40(listen_from, -wake);
   if (uwb::diff40(now, wake_at) >= -kDueTicks) {
-    if (phase_ == Phase::Asleep) {
-      radio.wake();
-    } else if (phase_ == Phase::Listening) {
-      radio.idle();
-    }
-    rx_on_ = false;
-    phase_ = Phase::Waking;
+    rx_.prepare(radio);
     return timeout_until(listen_from, now);
   }
-  if (phase_ != Phase::Asleep) {
-    radio.sleep();
-    rx_on_ = false;
-    phase_ = Phase::Asleep;
-    ++counters_.bursts_slept;
-  }
+  if (rx_.sleep(radio)) ++counters_.bursts_slept;
   return timeout_until(wake_at, now);
 }
 
@@ -101,16 +79,16 @@ uwb::TimeoutUs BeaconListenerRole::on_event(uwb::Radio& radio, const uwb::RadioE
   if (!running_) return uwb::kNoTimeout;
   switch (event.type) {
     case uwb::RadioEventType::RxGood:
-      rx_on_ = false;  // the receiver stops after every frame
+      rx_.stopped();  // the receiver stops after every frame
       on_frame(event);
       break;
     case uwb::RadioEventType::RxError:
-      rx_on_ = false;
+      rx_.stopped();
       ++counters_.rx_errors;
       break;
     case uwb::RadioEventType::RxTimeout:
     case uwb::RadioEventType::TxDone:
-      rx_on_ = false;
+      rx_.stopped();
       break;
     case uwb::RadioEventType::SoftwareTimeout:
       break;

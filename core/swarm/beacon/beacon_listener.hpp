@@ -13,6 +13,7 @@
 
 #include "core/estimation/ekf/measurements.hpp"
 #include "core/swarm/beacon/beacon_auth.hpp"
+#include "core/swarm/beacon/beacon_receiver.hpp"
 #include "core/swarm/beacon/beacon_schedule.hpp"
 #include "core/swarm/beacon/beacon_tdoa.hpp"
 #include "core/uwb/node.hpp"
@@ -63,9 +64,7 @@ class BeaconListenerRole final : public uwb::EventHandler {
   const BeaconListenerCounters& counters() const { return counters_; }
 
  private:
-  enum class Phase : uint8_t { Listening, Asleep, Waking };
   void on_frame(const uwb::RadioEvent& event);
-  bool listen(uwb::Radio& radio);
   uwb::TimeoutUs schedule_radio(uwb::Radio& radio);
 
   BeaconListenerConfig config_;
@@ -73,8 +72,7 @@ class BeaconListenerRole final : public uwb::EventHandler {
   TdoaSink* sink_ = nullptr;
   uwb::FrameAuth* auth_ = nullptr;
   bool running_ = false;
-  Phase phase_ = Phase::Listening;
-  bool rx_on_ = false;
+  BeaconReceiver rx_;
   bool synced_ = false;
   uint64_t burst_start_ = 0;  // predicted RMARKER of slot 0 of the current/next burst, own ticks
   uint8_t silent_cycles_ = 0;
