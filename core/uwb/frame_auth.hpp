@@ -40,7 +40,7 @@ inline constexpr uint32_t kMaxCounter = 0xFFFFFFu;
 
 // The frames whose content is trusted, and so must be authenticated when security is on: polls
 // carrying the anchor's coordinates, and every UserMessage (the swarm messages of
-// core/swarm/swarm_messages.hpp: the MD-count broadcast, ASL start / reports / coordinates). A new trusted
+// core/swarm/swarm_messages.hpp: the MD-count broadcast, ASL start / reports / coordinates). Another trusted
 // frame type is one more case here. Ranging frames without content (RangeInit, Response, Final,
 // Result) stay plain: their timestamps are physical (see above). The beacons of the scalable
 // ranging mode (type 0x08, outside FrameType) are trusted too; core/swarm/beacon/beacon_auth.hpp
@@ -109,7 +109,7 @@ class FrameAuth {
   // The same for a frame already encoded in `frame` (header + payload, `length` bytes, no FCS)
   // whose content the caller trusts although its type is not a FrameType (the beacons of
   // core/swarm/beacon/, type 0x08, which never pass through a Node): flags the type byte and
-  // appends the trailer in place. Returns the new length, 0 when no key is set or the trailer
+  // appends the trailer in place. Returns the sealed length, 0 when no key is set or the trailer
   // does not fit in `capacity` or in the 127-byte frame.
   size_t seal_encoded(uint8_t* frame, size_t length, size_t capacity);
 

@@ -110,7 +110,9 @@ TEST(BeaconNetwork, EveryAdRangesWithEveryOtherAtTheTrueDistance) {
       EXPECT_NEAR(r.distance_m, (kAdPositions[i] - kAdPositions[r.peer_id]).norm(), 0.02) << i << "-" << int(r.peer_id);
     }
     for (int j = 0; j < 4; ++j) {
-      if (j != i) EXPECT_GE(per_peer[j], 90) << "AD" << i << " with AD" << j;
+      if (j != i) {
+        EXPECT_GE(per_peer[j], 90) << "AD" << i << " with AD" << j;
+      }
     }
   }
   // The radios saw no collision: the slots hold.

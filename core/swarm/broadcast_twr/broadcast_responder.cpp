@@ -88,7 +88,7 @@ void BroadcastResponderRole::on_poll(uwb::Radio& radio, const uwb::RadioEvent& e
   round_seq_ = poll.seq;
   poll_rx_ = event.timestamp_ticks;
   resp_tx_ = uwb::predicted_tx_timestamp(planned, radio.tx_antenna_delay_ticks());
-  // What we had for this MD has gone out; a new range replaces it after the final.
+  // What we had for this MD has gone out; the next final brings its successor.
   last_range_mm_[j] = kNoRangeMm;
   round_deadline_ = uwb::add40(event.timestamp_ticks, static_cast<int64_t>(us_to_ticks(s.final_offset_us() + kRoundWatchdogUs)));
 }

@@ -66,7 +66,7 @@ class SelfSurvey final : public BeaconRangeObserver {
   explicit SelfSurvey(const SelfSurveyConfig& config);
   void on_beacon_range(const BeaconRange& range) override { (void)range; }  // pairs come from the beacons
   void on_beacon_heard(uint8_t src_id, const Beacon& beacon) override;
-  // Start a new average (the ranges so far belong to another geometry, e.g. the hover).
+  // Restart the average (the ranges so far belong to another geometry, e.g. the hover).
   void restart();
   uint32_t min_pair_count() const { return pairs_.min_count(); }
   const est::PairAccumulator& pairs() const { return pairs_; }
