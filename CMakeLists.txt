@@ -5,6 +5,10 @@ project(landloc VERSION 0.1.0 LANGUAGES CXX)
 option(LANDLOC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LANDLOC_BUILD_BENCH "Build the benchmarks" ON)
 option(LANDLOC_FUZZ "Build the libFuzzer targets in fuzz/ (clang) and only what they link" OFF)
+# Host targets whose every file parses Eigen (sim/, eval/) or GoogleTest (tests/) compile those
+# headers once: ≈ 1.3 s of each file's 3–10 s at -O3, a sixth of a clean build (CI builds twice).
+# OFF checks that every file includes what it uses.
+option(LANDLOC_PCH "Precompiled headers for the host libraries and tests" ON)
 
 # Host code (sim/, eval/, apps/, tests) is C++20; core/ sets C++17 on its own target.
 set(CMAKE_CXX_STANDARD 20)

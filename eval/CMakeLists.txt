@@ -22,3 +22,6 @@ add_library(landloc_eval STATIC
 target_include_directories(landloc_eval PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(yaml-cpp REQUIRED)
 target_link_libraries(landloc_eval PUBLIC Eigen3::Eigen landloc_core landloc_io landloc_sim PRIVATE yaml-cpp)
+if(LANDLOC_PCH)
+  target_precompile_headers(landloc_eval PRIVATE <Eigen/Core> <vector> <string> <cmath>)
+endif()

@@ -31,3 +31,6 @@ file(GLOB LANDLOC_SIM_AREAS CONFIGURE_DEPENDS
 target_sources(landloc_sim PRIVATE ${LANDLOC_SIM_AREAS})
 target_include_directories(landloc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(landloc_sim PUBLIC landloc_core Eigen3::Eigen PRIVATE yaml-cpp)
+if(LANDLOC_PCH)
+  target_precompile_headers(landloc_sim PRIVATE <Eigen/Core> <Eigen/Geometry> <vector> <string> <memory> <cmath>)
+endif()

@@ -44,6 +44,9 @@ add_dependencies(landloc_tests landloc)  # the malformed-scenario table also run
 # NO_PRETTY_VALUES: a parameterised test is named by its name generator (…/07_channel_packet_loss),
 # not by a dump of its parameter's bytes.
 gtest_discover_tests(landloc_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+if(LANDLOC_PCH)
+  target_precompile_headers(landloc_tests PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <vector> <string> <cmath>)
+endif()
 
 # core/ must keep building for the drone's MCU (firmware rules checked on the emitted symbols).
 add_test(NAME core_cross_compiles_for_cortex_m4

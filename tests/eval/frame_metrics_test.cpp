@@ -43,7 +43,7 @@ TEST(FrameMetrics, AlignmentRemovesAFrameRotationAndShiftButNotTheNoise) {
   // The unaligned error is far larger (the frame's 0.36 m shift and 0.1 rad turn).
   double sq = 0;
   for (size_t k = 0; k < t[0].size(); ++k) sq += (t[0].estimate_m[k] - t[0].truth_m[k]).squaredNorm();
-  EXPECT_GT(std::sqrt(sq / t[0].size()), 3 * a->aligned_rmse_m);
+  EXPECT_GT(std::sqrt(sq / static_cast<double>(t[0].size())), 3 * a->aligned_rmse_m);
 }
 
 TEST(FrameMetrics, AnAlignedFrameIsLeftAlone) {

@@ -106,8 +106,10 @@ TEST(AnchorSurvey, RefinementBeatsClassicalMdsWithPairBiasesAndOutliers) {
     EXPECT_LT(refined, 0.5 * mds_rms) << n;
     EXPECT_LT(refined, 0.035) << n;
     EXPECT_GT(rejected, total_outliers / 2) << n;
-    RecordProperty("n" + std::to_string(n) + "_mds_m", std::to_string(mds_rms));
-    RecordProperty("n" + std::to_string(n) + "_refined_m", std::to_string(refined));
+    // Names built with std::string::append: GCC 12 warns (-Wrestrict, a false positive) on "n" + std::string.
+    const std::string prefix = std::string("n").append(std::to_string(n));
+    RecordProperty(prefix + "_mds_m", std::to_string(mds_rms));
+    RecordProperty(prefix + "_refined_m", std::to_string(refined));
     std::printf("n %d: classical MDS %.4f m, refined %.4f m, %d outlier pairs, %d rejected\n", n, mds_rms, refined,
                 total_outliers, rejected);
   }

@@ -199,7 +199,9 @@ void fly_and_compare(bool with_biases, bool flying) {
     const Eigen::Vector3d d = dx.segment<3>(kDx).transpose();
     const Eigen::Quaternionf expected_q =
         (before.attitude * Eigen::Quaternionf(Eigen::AngleAxisf(float(d.norm()), d.cast<float>().normalized())));
-    if (d.norm() > 1e-7) EXPECT_LT(f.state().attitude.angularDistance(expected_q), 1e-5f) << k;
+    if (d.norm() > 1e-7) {
+      EXPECT_LT(f.state().attitude.angularDistance(expected_q), 1e-5f) << k;
+    }
     if (with_biases) {
       EXPECT_NEAR(f.extra(kBax) - extra_before[0], dx(kBax), 1e-5) << k;
       EXPECT_NEAR(f.extra(kRangeBias0) - extra_before[1], dx(kRangeBias0), 1e-5) << k;

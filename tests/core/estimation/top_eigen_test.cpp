@@ -44,7 +44,9 @@ TEST(TopEigen, MatchesFullJacobiOnNoisyMdsMatrices) {
         const SymmetricEigen full = symmetric_eigen(b);
         const TopEigen top = top_symmetric_eigen(b, dims);
         ASSERT_TRUE(full.converged && top.converged) << n << " " << dims << " " << noise;
-        if (noise <= 0.02) EXPECT_LE(top.iterations, 12) << n << " " << dims << " " << noise;
+        if (noise <= 0.02) {
+          EXPECT_LE(top.iterations, 12) << n << " " << dims << " " << noise;
+        }
         for (int k = 0; k < dims; ++k) EXPECT_NEAR(top.values(k), full.values(k), 1e-4f * full.values(0)) << n << " " << k;
         // Same invariant subspace: the projectors agree (vectors themselves may differ in sign).
         const Eigen::MatrixXf p_top = top.vectors * top.vectors.transpose();
