@@ -15,6 +15,7 @@ add_library(landloc_sim STATIC
   uwb/foreign_transmitter.cpp
   uwb/attacker.cpp
   mission_security.cpp
+  fault_twin.cpp
   uwb/uwb_device.cpp
   uwb/tdma_poller.cpp
   drone.cpp

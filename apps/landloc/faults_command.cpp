@@ -15,6 +15,7 @@
 #include "apps/landloc/parallel_runs.hpp"
 #include "apps/landloc/security_report.hpp"
 #include "eval/statistics.hpp"
+#include "sim/fault_twin.hpp"
 #include "sim/scenario.hpp"
 
 namespace landloc::app {
@@ -68,9 +69,7 @@ int faults_command(const FaultsOptions& o) {
   for (const auto& f : files) {
     const sim::ScenarioResult s = sim::load_scenario(f.string());
     if (!s.ok) return fail(s.error);  // nothing is written
-    Case c{f.stem().string(), s.config, s.config};
-    c.clean.channel = sim::ChannelParams{};
-    c.clean.faults = sim::FaultConfig{};
+    Case c{f.stem().string(), s.config, sim::twin_of(s.config)};
     if (modes.empty()) {
       cases.push_back(c);
       continue;
@@ -143,6 +142,7 @@ int faults_command(const FaultsOptions& o) {
                     {"system", sim::to_string(cases[i].faulty.system)},
                     {"ranging_mode", sim::to_string(cases[i].faulty.ranging.mode)},
                     {"mission_drones", cases[i].faulty.mission_drones},
+                    {"twin", cases[i].faulty.faults.attacker.rate_hz > 0.0 ? "attacker-free" : "fault-free"},
                     {"repetitions", o.repetitions},
                     {"completed", faulty.size()},
                     {"l_rmse_clean_m", stat_or_null(clean)},

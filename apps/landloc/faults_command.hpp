@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// `landloc faults DIR --out OUT`: every fault scenario (YAML) in DIR against its fault-free twin
-// (the same file with the default channel and no faults), on the same seeds; the degradation
-// table on stdout and OUT/faults.json.
+// `landloc faults DIR --out OUT`: every fault scenario (YAML) in DIR against its twin on the same
+// seeds (sim/fault_twin.hpp: the same file with the default channel and no faults, or, for an
+// attacker scenario, the same file without the attacker and with every other fault); the
+// degradation table on stdout and OUT/faults.json.
 #pragma once
 
 #include <string>

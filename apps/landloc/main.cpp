@@ -2,7 +2,7 @@
 // landloc: the paper's experiments in simulation.
 //   landloc run SCENARIO.yaml --out DIR      one mission: summary.json, md<j>.csv, ranges.csv
 //   landloc reproduce --out DIR              the paper's matrix, table, results.json, figures
-//   landloc faults DIR --out OUT             fault scenarios against their fault-free twins
+//   landloc faults DIR --out OUT             fault scenarios against their twins (fault-free; attacker-free)
 //   landloc rates --out OUT                  what the MDs' update rate costs, under channel variants
 //   landloc view DIR                         DIR/view.html: a 3D viewer of a run or replay output
 //   landloc sweep GRID.yaml --out DIR        a study grid's cells (sharded, resumable); merge → table
@@ -393,7 +393,7 @@ int main(int argc, char** argv) {
   replay->add_flag("--no-figures", no_figures, "skip the figure");
   app::FaultsOptions faults;
   faults.jobs = jobs;
-  auto* fc = app.add_subcommand("faults", "fault scenarios (a directory of YAML) against their fault-free twins");
+  auto* fc = app.add_subcommand("faults", "fault scenarios (a directory of YAML) against their twins (fault-free; for an attacker, attacker-free)");
   fc->add_option("dir", faults.scenario_dir, "directory of fault scenarios (e.g. scenarios/faults)")->required();
   fc->add_option("--out", faults.out_dir, "output directory (faults.json)")->required();
   fc->add_option("--repetitions", faults.repetitions, "seeds per scenario (the file's seed, +1, …)");

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <string>
 
+#include "sim/fault_twin.hpp"
 #include "sim/mission.hpp"
+#include "sim/ranging_mode.hpp"
 #include "sim/scenario.hpp"
 
 namespace landloc::sim {
@@ -22,16 +24,22 @@ struct Flown {
   MissionResult attacked, twin;
 };
 
-Flown fly(const std::string& name, int seed_offset = 0) {
+MissionConfig scenario(const std::string& name) {
   const ScenarioResult s = load_scenario(std::string(LANDLOC_SOURCE_DIR) + "/scenarios/faults/" + name + ".yaml");
   EXPECT_TRUE(s.ok) << s.error;
   MissionConfig c = s.config;
   c.circle_duration_s = kCircleS;
+  return c;
+}
+
+// The scenario and its twin as `landloc faults` builds it (sim/fault_twin.hpp: same seed, same
+// security, every other fault kept, no attacker); `mode` as `landloc faults --ranging-mode` sets it.
+Flown fly(MissionConfig c, int seed_offset = 0) {
   c.seed += static_cast<uint64_t>(seed_offset);
-  MissionConfig twin = c;
-  twin.faults.attacker = AttackerConfig{};  // same seed, same security, no attacker
+  const MissionConfig twin = twin_of(c);
   return {run_mission(c), run_mission(twin)};
 }
+Flown fly(const std::string& name, int seed_offset = 0) { return fly(scenario(name), seed_offset); }
 
 double l_rmse(const MissionResult& r) {
   double se = 0;
@@ -90,11 +98,15 @@ void expect_all_rejected_and_bounded(const Flown& f) {
 // The localization with the attacker against its twin, over three seeds: the attacker's frames,
 // rejected or not, still take airtime and collide with genuine ones, so a single seed moves by a
 // few per cent either way; the mean over seeds is what the 5 % bound (issue 18) speaks of.
-void expect_l_rmse_within_5_percent(const std::string& name) {
+void expect_l_rmse_within_5_percent(const MissionConfig& c) {
   double a = 0, b = 0;
   for (int k = 0; k < 3; ++k) {
-    const Flown f = fly(name, k);
+    const Flown f = fly(c, k);
     ASSERT_TRUE(f.attacked.error.empty() && f.twin.error.empty()) << f.attacked.error << f.twin.error;
+    ASSERT_TRUE(f.attacked.security.attacker_active);
+    ASSERT_FALSE(f.twin.security.attacker_active);
+    EXPECT_EQ(f.attacked.security.forgeries_taken, 0u);
+    EXPECT_EQ(f.attacked.security.false_rejections, 0u);
     a += l_rmse(f.attacked) / 3;
     b += l_rmse(f.twin) / 3;
   }
@@ -110,13 +122,11 @@ TEST(Attacker, SecuredAutomaticLandingRejectsEveryAttackerFrame) {
   EXPECT_TRUE(f.attacked.security.rebooted);
   EXPECT_TRUE(f.twin.security.rebooted);
   EXPECT_GT(rejected(f.attacked.security, uwb::AuthReject::StaleEpoch), 0u);
-  expect_l_rmse_within_5_percent("attacker_secured");
 }
 
 TEST(Attacker, SecuredSelfLocalizingRejectsEveryAttackerFrame) {
   const Flown f = fly("attacker_secured_asl");
   expect_all_rejected_and_bounded(f);
-  expect_l_rmse_within_5_percent("attacker_secured_asl");
 }
 
 TEST(Attacker, WithoutSecurityTheAttackerWins) {
@@ -159,7 +169,6 @@ TEST(Attacker, SecuredTdoaActsOnNoForgedOrReplayedBeacon) {
   EXPECT_GT(f.twin.security.sealed, 4000u);
   EXPECT_GT(f.twin.security.accepted, 4u * f.twin.security.sealed);
   ::testing::Test::RecordProperty("replays_of_unseen_frames_accepted", std::to_string(s.replays_accepted));
-  expect_l_rmse_within_5_percent("attacker_tdoa_secured");
 }
 
 TEST(Attacker, WithoutSecurityForgedBeaconsMoveTheMds) {
@@ -201,7 +210,6 @@ TEST(Attacker, SecuredBroadcastTwrActsOnNoForgedOrReplayedFrame) {
   EXPECT_GT(f.twin.security.sealed, 10000u);
   EXPECT_TRUE(s.rebooted);
   ::testing::Test::RecordProperty("replays_of_unseen_frames_accepted", std::to_string(s.replays_accepted));
-  expect_l_rmse_within_5_percent("attacker_broadcast_secured");
 }
 
 // Without security the MDs take its forged responses and fuse ranges to its false anchor point.
@@ -246,6 +254,59 @@ TEST(Attacker, NoGenuineFrameIsRejectedUnder30PercentLossWrapAndReboot) {
       }
     }
   }
+}
+
+// Issue 18: with the attacker active, the missions of `landloc faults` complete with the l-RMSE
+// of their attacker-free twins within 5 % (mean of 3 seeds), in every ranging mode: each secured
+// attacker scenario flown as `landloc faults --ranging-mode all` flies it, against the twin
+// `landloc faults` builds (the dead AD of the broadcast scenario stays in its twin).
+struct ModeCase {
+  const char* scenario;
+  RangingMode mode;
+};
+class AttackerInEveryMode : public ::testing::TestWithParam<ModeCase> {};
+
+TEST_P(AttackerInEveryMode, LocalizesWithin5PercentOfTheAttackerFreeTwin) {
+  MissionConfig c = scenario(GetParam().scenario);
+  c.ranging.mode = GetParam().mode;
+  ASSERT_TRUE(c.security.enabled);
+  ASSERT_GT(c.faults.attacker.rate_hz, 0.0);
+  expect_l_rmse_within_5_percent(c);
+}
+
+std::vector<ModeCase> every_mode() {
+  std::vector<ModeCase> v;
+  for (const char* s : {"attacker_secured", "attacker_secured_asl", "attacker_tdoa_secured", "attacker_broadcast_secured"}) {
+    for (RangingMode m : {RangingMode::TdmaTwr, RangingMode::Tdoa, RangingMode::BroadcastTwr}) v.push_back({s, m});
+  }
+  return v;
+}
+
+INSTANTIATE_TEST_SUITE_P(Faults, AttackerInEveryMode, ::testing::ValuesIn(every_mode()),
+                         [](const ::testing::TestParamInfo<ModeCase>& i) {
+                           std::string n = std::string(i.param.scenario) + "_" + to_string(i.param.mode);
+                           for (char& ch : n) ch = ch == '-' ? '_' : ch;
+                           return n;
+                         });
+
+// The twin `landloc faults` flies: without the attacker but with every other fault of the row.
+TEST(Attacker, TheTwinOfAnAttackerRowKeepsItsOtherFaults) {
+  const MissionConfig c = scenario("attacker_broadcast_secured");
+  const MissionConfig t = twin_of(c);
+  EXPECT_EQ(t.faults.attacker.rate_hz, 0.0);
+  EXPECT_EQ(t.faults.ad_failure_index, 3);
+  EXPECT_EQ(t.faults.ad_failure_after_s, c.faults.ad_failure_after_s);
+  EXPECT_EQ(t.security.enabled, c.security.enabled);
+  EXPECT_EQ(t.security.reboot_after_s, c.security.reboot_after_s);
+  EXPECT_EQ(t.seed, c.seed);
+  MissionConfig lossy = c;
+  lossy.channel.packet_loss = 0.3;
+  EXPECT_EQ(twin_of(lossy).channel.packet_loss, 0.3);
+  // Any other fault's twin is fault-free.
+  const MissionConfig dead = scenario("ad_fails_after_landing");
+  EXPECT_EQ(twin_of(dead).faults.ad_failure_index, -1);
+  MissionConfig loss = scenario("packet_loss_30");
+  EXPECT_EQ(twin_of(loss).channel.packet_loss, ChannelParams{}.packet_loss);
 }
 
 TEST(Attacker, SecurityWithoutKeyIsAClearError) {
