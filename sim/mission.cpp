@@ -243,7 +243,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
   const bool late_join = f.late_md_join_s >= 0.0;
   std::vector<std::unique_ptr<swarm::AnchorDroneRole>> serve(m);
   std::vector<double> ad_energy0(m);
-  const std::unique_ptr<TdoaRanging> tdoa = make_tdoa_ranging(cfg.ranging, m, first_live);  // ranging: tdoa
+  const std::unique_ptr<TdoaRanging> tdoa = make_tdoa_ranging(cfg.ranging, m, first_live, cfg.security.enabled);  // ranging: tdoa
   const std::unique_ptr<BroadcastTwrRanging> btwr = make_broadcast_twr_ranging(cfg.ranging, m, first_live, n, kFirstMdId,
                                                                                    cfg.security.enabled);
   for (int i = first_live; i < m; ++i) {

@@ -3,9 +3,10 @@
 
 namespace landloc::sim {
 
-TdoaRanging::TdoaRanging(const RangingConfig& config, int anchors, int first_live)
+TdoaRanging::TdoaRanging(const RangingConfig& config, int anchors, int first_live, bool sealed)
     : schedule_(config.beacon), first_live_(first_live), anchors_(anchors), devices_(anchors, nullptr) {
   schedule_.anchors = static_cast<uint8_t>(anchors - first_live);
+  if (sealed) schedule_ = swarm::sealed_beacon_schedule(schedule_);
 }
 
 void TdoaRanging::add_anchor(int i, UwbDevice* device, const Eigen::Vector3d& announced) {
@@ -40,9 +41,9 @@ void TdoaRanging::listen(Drone& md) {
   md.uwb()->arm_timeout(l.role.start(md.uwb()->radio()));
 }
 
-std::unique_ptr<TdoaRanging> make_tdoa_ranging(const RangingConfig& config, int anchors, int first_live) {
+std::unique_ptr<TdoaRanging> make_tdoa_ranging(const RangingConfig& config, int anchors, int first_live, bool sealed) {
   if (config.mode != RangingMode::Tdoa) return nullptr;
-  return std::make_unique<TdoaRanging>(config, anchors, first_live);
+  return std::make_unique<TdoaRanging>(config, anchors, first_live, sealed);
 }
 
 }  // namespace landloc::sim

@@ -20,8 +20,9 @@ namespace landloc::sim {
 
 class TdoaRanging {
  public:
-  // ADs first_live … anchors − 1 beacon (the live ones after an ASL succession).
-  TdoaRanging(const RangingConfig& config, int anchors, int first_live);
+  // ADs first_live … anchors − 1 beacon (the live ones after an ASL succession). `sealed`: frame
+  // authentication is on, so the schedule is sealed_beacon_schedule() (the MCU time of the seal).
+  TdoaRanging(const RangingConfig& config, int anchors, int first_live, bool sealed);
   TdoaRanging(const TdoaRanging&) = delete;
   TdoaRanging& operator=(const TdoaRanging&) = delete;
 
@@ -49,6 +50,6 @@ class TdoaRanging {
 };
 
 // The wiring for `config.ranging.mode`, or nullptr for the paper's TDMA.
-std::unique_ptr<TdoaRanging> make_tdoa_ranging(const RangingConfig& config, int anchors, int first_live);
+std::unique_ptr<TdoaRanging> make_tdoa_ranging(const RangingConfig& config, int anchors, int first_live, bool sealed);
 
 }  // namespace landloc::sim

@@ -10,6 +10,8 @@
 
 #include "core/swarm/beacon/beacon_anchor.hpp"
 #include "core/swarm/beacon/beacon_listener.hpp"
+#include "core/swarm/role_clock.hpp"
+#include "core/uwb/device_time.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
 
 namespace landloc::sim {
@@ -30,18 +32,52 @@ struct TdoaLog final : swarm::TdoaSink {
   void on_tdoa(const est::TdoaMeasurement& m, uint64_t) override { tdoas.push_back(m); }
 };
 
-// Records every TX timestamp of one radio: the anchors' schedule as the air sees it.
+// The radio as a sealing AD's MCU would drive it: every delayed TX is checked against the time the
+// MCU spent since the role fixed the beacon's TX timestamp — the seal and the programming of the
+// TX (sealed_beacon_work_us, from the measured instruction counts) — which the simulator does
+// not model. A TX whose preamble would start before that work ends counts as `late`.
+struct McuTimedRadio final : uwb::Radio {
+  McuTimedRadio(uwb::Radio& r, uint32_t work, uint32_t* late_count, uint32_t* checked_count)
+      : inner(r), work_us(work), late(late_count), checked(checked_count) {}
+  uint64_t device_time_ticks() override { return inner.device_time_ticks(); }
+  uwb::RadioStatus transmit(const uwb::TxRequest& request) override {
+    if (request.delayed) {
+      ++*checked;
+      const int64_t ahead = uwb::diff40(request.tx_time_ticks, inner.device_time_ticks());
+      if (ahead < static_cast<int64_t>(swarm::us_to_ticks(swarm::kPreambleAndSfdUs + work_us))) ++*late;
+    }
+    return inner.transmit(request);
+  }
+  uwb::RadioStatus receive(uint16_t timeout_uus, bool delayed, uint64_t rx_time_ticks) override {
+    return inner.receive(timeout_uus, delayed, rx_time_ticks);
+  }
+  void idle() override { inner.idle(); }
+  void sleep() override { inner.sleep(); }
+  void wake() override { inner.wake(); }
+  uint16_t tx_antenna_delay_ticks() const override { return inner.tx_antenna_delay_ticks(); }
+  uwb::Radio& inner;
+  uint32_t work_us;
+  uint32_t* late;
+  uint32_t* checked;
+};
+
+// Records every TX timestamp of one radio: the anchors' schedule as the air sees it. With
+// `mcu_work_us` set, the role drives an McuTimedRadio.
 struct TxLog final : uwb::EventHandler {
   uwb::EventHandler* inner = nullptr;
   const EventQueue* queue = nullptr;
   std::vector<uint64_t> tx;
   std::vector<double> seen_s;  // when the software saw each TxDone (true time)
+  uint32_t mcu_work_us = 0;
+  uint32_t late = 0, checked = 0;
   uwb::TimeoutUs on_event(uwb::Radio& radio, const uwb::RadioEvent& e) override {
     if (e.type == uwb::RadioEventType::TxDone) {
       tx.push_back(e.timestamp_ticks);
       seen_s.push_back(to_seconds(queue->now()));
     }
-    return inner->on_event(radio, e);
+    if (mcu_work_us == 0) return inner->on_event(radio, e);
+    McuTimedRadio timed(radio, mcu_work_us, &late, &checked);
+    return inner->on_event(timed, e);
   }
 };
 
@@ -49,11 +85,15 @@ const std::vector<Eigen::Vector3d> kAdPositions = {{-2, 2, 0.03}, {2, -2, 0.03},
 const double kPpm[4] = {20.0, -20.0, 11.0, -6.0};
 
 struct Net {
-  explicit Net(const ChannelParams& channel, int mds = 0, uint64_t seed = 1) : bed(channel, seed) {
+  explicit Net(const ChannelParams& channel, int mds = 0, uint64_t seed = 1, bool sealed_schedule = false)
+      : bed(channel, seed) {
+    swarm::BeaconSchedule schedule;
+    if (sealed_schedule) schedule = swarm::sealed_beacon_schedule(schedule);
     for (uint8_t i = 0; i < 4; ++i) {
       UwbDevice& d = bed.add(i, kAdPositions[i], kPpm[i]);
       BeaconAnchorConfig c;
       c.index = i;
+      c.schedule = schedule;
       roles.push_back(std::make_unique<BeaconAnchorRole>(c));
       logs.push_back(std::make_unique<RangeLog>());
       tx.push_back(std::make_unique<TxLog>());
@@ -68,7 +108,9 @@ struct Net {
     for (int j = 0; j < mds; ++j) {
       const Eigen::Vector3d p(-1.5 + 3.0 * (j % 11) / 10.0, -1.5 + 3.0 * ((j / 11) % 11) / 10.0, 0.8);
       UwbDevice& d = bed.add(static_cast<uint8_t>(10 + j), p, (j % 2 ? 15.0 : -15.0));
-      listeners.push_back(std::make_unique<BeaconListenerRole>(swarm::BeaconTdoaConfig{}));
+      swarm::BeaconListenerConfig lc;
+      lc.schedule = schedule;
+      listeners.push_back(std::make_unique<BeaconListenerRole>(lc));
       tdoa.push_back(std::make_unique<TdoaLog>());
       listeners.back()->set_sink(tdoa.back().get());
       d.set_handler(listeners.back().get());
@@ -203,10 +245,11 @@ TEST(BeaconNetwork, OneAndOneHundredTwentyEightListeningMdsSeeTheSameAnchorSched
 // and TDoAs are those of the plain network: nothing genuine is rejected.
 TEST(BeaconNetwork, SealedBeaconsGiveTheSameRangesAndTdoasWithNoRejection) {
   const uint8_t key[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
-  Net net(ideal_channel(), 2);
+  Net net(ideal_channel(), 2, 1, /*sealed_schedule=*/true);
   for (int i = 0; i < 4; ++i) {
     net.ads[i]->enable_security(key, 1);
     net.roles[i]->set_auth(net.ads[i]->auth());
+    net.tx[i]->mcu_work_us = swarm::sealed_beacon_work_us(4);
   }
   for (size_t j = 0; j < net.md_devs.size(); ++j) {
     net.md_devs[j]->enable_security(key, 1);
@@ -219,7 +262,9 @@ TEST(BeaconNetwork, SealedBeaconsGiveTheSameRangesAndTdoasWithNoRejection) {
     EXPECT_GE(c.beacons_sent, 95u) << "AD" << i;
     EXPECT_EQ(c.tx_refused, 0u);
     EXPECT_EQ(c.frames_rejected, 0u);
-    EXPECT_EQ(net.ads[i]->auth()->counters().sealed, c.beacons_sent);
+    // Sealed = sent, but for one programmed at the end of the run (the sealed lead is 325 µs).
+    EXPECT_GE(net.ads[i]->auth()->counters().sealed, c.beacons_sent);
+    EXPECT_LE(net.ads[i]->auth()->counters().sealed, c.beacons_sent + 1);
     EXPECT_EQ(net.ads[i]->auth()->counters().total_rejected(), 0u);
     EXPECT_GE(c.beacons_used, 3u * 90u);
     EXPECT_GE(net.logs[i]->ranges.size(), 3u * 90u) << "AD" << i;
@@ -227,6 +272,9 @@ TEST(BeaconNetwork, SealedBeaconsGiveTheSameRangesAndTdoasWithNoRejection) {
       EXPECT_NEAR(r.distance_m, (kAdPositions[i] - kAdPositions[r.peer_id]).norm(), 0.02) << i << "-" << int(r.peer_id);
     }
     EXPECT_EQ(net.ads[i]->radio().counters().rx_collisions, 0u);
+    // Every beacon's TX was programmed with the seal's MCU time to spare.
+    EXPECT_GE(net.tx[i]->checked, c.beacons_sent);
+    EXPECT_EQ(net.tx[i]->late, 0u) << "AD" << i << ": the seal would make the TX late on the MCU";
   }
   for (size_t j = 0; j < net.md_devs.size(); ++j) {
     EXPECT_EQ(net.md_devs[j]->auth()->counters().total_rejected(), 0u);
@@ -239,6 +287,20 @@ TEST(BeaconNetwork, SealedBeaconsGiveTheSameRangesAndTdoasWithNoRejection) {
   }
   // Every beacon a listener used passed authentication, and only those.
   EXPECT_EQ(net.listeners[0]->counters().beacons_used, net.md_devs[0]->auth()->counters().accepted);
+}
+
+// The check above can fail: on the plain schedule (170 µs lead) the same code path leaves the
+// DW1000 31 µs before the preamble, and every beacon would be late had the MCU sealed it.
+TEST(BeaconNetwork, OnThePlainScheduleASealingMcuWouldMissEveryBeacon) {
+  Net net(ideal_channel());
+  for (int i = 0; i < 4; ++i) net.tx[i]->mcu_work_us = swarm::sealed_beacon_work_us(4);
+  net.start();
+  net.bed.run_for(0.5);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_GE(net.roles[i]->counters().beacons_sent, 45u);
+    EXPECT_GE(net.tx[i]->checked, net.roles[i]->counters().beacons_sent);
+    EXPECT_EQ(net.tx[i]->late, net.tx[i]->checked) << "AD" << i;
+  }
 }
 
 }  // namespace

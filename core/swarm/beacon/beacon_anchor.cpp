@@ -57,6 +57,9 @@ uwb::TimeoutUs BeaconAnchorRole::manage_receiver(uwb::Radio& radio, uwb::Timeout
 uwb::TimeoutUs BeaconAnchorRole::start(uwb::Radio& radio) {
   if (!config_.schedule.valid() || config_.index >= config_.schedule.anchors) return uwb::kNoTimeout;
   if (auth_ != nullptr && config_.schedule.anchors > kMaxSealedBeaconAnchors) return uwb::kNoTimeout;  // entries would not fit
+  // Sealing takes MCU time between fixing the TX timestamp and programming the TX: only the
+  // sealed schedule leaves it (beacon_schedule.hpp).
+  if (auth_ != nullptr && !leaves_time_to_seal(config_.schedule)) return uwb::kNoTimeout;
   running_ = true;
   ever_sent_ = tx_programmed_ = false;
   rx_.reset();
@@ -156,8 +159,11 @@ uwb::TimeoutUs BeaconAnchorRole::act(uwb::Radio& radio) {
     ++counters_.slots_missed;
     planned_ticks_ = uwb::add40(planned_ticks_, cycle);
   }
-  // A slot that came too close (a late event) is skipped rather than sent late.
-  const int64_t min_ahead = static_cast<int64_t>(us_to_ticks(150));
+  // A slot that came too close (a late event) is skipped rather than sent late: the preamble
+  // must not start before the TX is programmed, and a sealing AD first spends the seal's MCU time
+  // (sealed_beacon_work_us) on the frame whose TX timestamp it fixes here.
+  const int64_t min_ahead = static_cast<int64_t>(
+      us_to_ticks(auth_ != nullptr ? kPreambleAndSfdUs + sealed_beacon_work_us(s.anchors) : 150));
   while (uwb::diff40(planned_ticks_, now) < min_ahead) {
     ++counters_.slots_missed;
     planned_ticks_ = uwb::add40(planned_ticks_, cycle);

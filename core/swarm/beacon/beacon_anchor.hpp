@@ -68,7 +68,8 @@ class BeaconAnchorRole final : public uwb::EventHandler {
   bool set_position(const float position_m[3]);
   void set_observer(BeaconRangeObserver* observer) { observer_ = observer; }
   // Frame authentication (beacon_auth.hpp; nullptr: off): beacons go out sealed and only
-  // verified beacons are used. With it, start() refuses more than kMaxSealedBeaconAnchors ADs.
+  // verified beacons are used. With it, start() refuses more than kMaxSealedBeaconAnchors ADs
+  // and a schedule without the MCU time to seal (use sealed_beacon_schedule(), beacon_schedule.hpp).
   void set_auth(uwb::FrameAuth* auth) { auth_ = auth; }
 
   // Start beaconing (after landing); returns the timeout to arm.

@@ -166,10 +166,56 @@ TEST(BeaconAuth, AnAnchorWithSecurityRefusesASchedulesItsBeaconsCannotHold) {
   sealed.start(radio);
   EXPECT_FALSE(sealed.running());
   c.schedule.anchors = kMaxSealedBeaconAnchors;
+  BeaconAnchorRole too_tight(c);  // 14 entries fit, but the plain schedule leaves no time to seal
+  too_tight.set_auth(&auth);
+  too_tight.start(radio);
+  EXPECT_FALSE(too_tight.running());
+  c.schedule = sealed_beacon_schedule(c.schedule);
   BeaconAnchorRole fits(c);
   fits.set_auth(&auth);
   fits.start(radio);
   EXPECT_TRUE(fits.running());
+}
+
+// Issue 18: the AD fixes its beacon's TX timestamp when its timer fires program_lead_us before
+// the RMARKER, then seals the beacon and programs the delayed TX, which the DW1000 must have
+// before the preamble starts (139 µs before the RMARKER). The plain lead leaves 31 µs, less than
+// the seal's MCU time; the sealed schedule leaves the seal, the SPI transfer and timer slack, and
+// a slot in which the previous AD's sealed beacon is also verified first.
+TEST(BeaconAuth, TheSealedScheduleLeavesTheMcuTimeToSealBetweenTimestampAndTransmission) {
+  // The budget covers what the STM32F405 measured (bench/results.json → mcu_instructions).
+  EXPECT_GE(security::cmac_budget_instructions(sealed_beacon_signed_bytes(4)), 12949u);  // frame_mac_beacon
+  EXPECT_GE(security::cmac_budget_instructions(sealed_beacon_signed_bytes(4)), 13676u);  // frame_verify_beacon
+  EXPECT_GE(security::cmac_budget_instructions(16), 4606u);                              // frame_verify_poll
+  EXPECT_EQ(security::cmac_blocks(sealed_beacon_signed_bytes(4)), 3u);
+  EXPECT_EQ(sealed_beacon_air_bytes(4), 52u);
+  // At least the measured instructions at 168 MHz (one per cycle: 77 µs for a 4-AD beacon).
+  EXPECT_GE(security::cmac_mcu_us(sealed_beacon_signed_bytes(4)), 12949u / 168u + 1u);
+  BeaconSchedule plain;
+  EXPECT_FALSE(leaves_time_to_seal(plain)) << "the plain lead covers the seal: the sealed schedule is not needed";
+  EXPECT_LT(plain.program_lead_us - kPreambleAndSfdUs, security::cmac_mcu_us(sealed_beacon_signed_bytes(4)));
+  for (uint8_t m = 2; m <= kMaxSealedBeaconAnchors; ++m) {
+    plain.anchors = m;
+    const BeaconSchedule s = sealed_beacon_schedule(plain);
+    EXPECT_TRUE(s.valid()) << int(m);
+    EXPECT_TRUE(leaves_time_to_seal(s)) << int(m);
+    const uint32_t seal = security::cmac_mcu_us(sealed_beacon_signed_bytes(m));
+    EXPECT_GE(s.program_lead_us, kPreambleAndSfdUs + seal + beacon_tx_program_us(sealed_beacon_air_bytes(m))) << int(m);
+    // The previous slot's beacon: its tail, the handler, its verification, then our lead.
+    EXPECT_GE(s.slot_us, frame_tail_us(sealed_beacon_air_bytes(m)) + kBeaconHandlerLatencyUs + seal + s.program_lead_us);
+    EXPECT_GE(s.cycle_us, uint32_t{m} * s.slot_us);
+    EXPECT_EQ(s.anchors, m);
+  }
+  plain.anchors = 4;
+  const BeaconSchedule s4 = sealed_beacon_schedule(plain);
+  EXPECT_EQ(s4.program_lead_us, 325u);
+  EXPECT_EQ(s4.slot_us, 690u);
+  EXPECT_EQ(s4.cycle_us, 10000u);  // the 10 ms cycle holds the 2.76 ms burst
+  // A longer cycle or slot than needed is kept.
+  plain.slot_us = 2000;
+  plain.cycle_us = 20000;
+  EXPECT_EQ(sealed_beacon_schedule(plain).slot_us, 2000u);
+  EXPECT_EQ(sealed_beacon_schedule(plain).cycle_us, 20000u);
 }
 
 }  // namespace
