@@ -29,6 +29,7 @@ uwb::TimeoutUs AnchorDroneRole::start(uwb::Radio& radio) {
   next_poll_ticks_ = now;
   next_md_ = 0;
   synced_ = heard_this_cycle_ = timed_by_leader_ = false;
+  heard_timing_poll_ = false;
   // A follower listens until it hears AD0; the leader only needs its radio for its exchanges.
   listen(radio, !leader() || !config_.radio_off_between_slots);
   return act(radio);
@@ -62,6 +63,7 @@ void AnchorDroneRole::on_frame_heard(const uwb::Frame& frame, const uwb::RadioEv
   uint8_t n = 0;
   if (frame.src == ad_id(0) && decode_md_count(frame, &n)) {
     config_.mission_drones = n;
+    ++counters_.md_count_broadcasts_heard;
     return;
   }
   const bool poll = frame.type == uwb::FrameType::RangeInitCoords || frame.type == uwb::FrameType::RangeInit;
@@ -76,6 +78,7 @@ void AnchorDroneRole::on_frame_heard(const uwb::Frame& frame, const uwb::RadioEv
   } else {
     ++counters_.lower_polls_heard;
   }
+  learn_md_count(static_cast<uint8_t>(k), static_cast<uint8_t>(frame.dst - config_.first_md_id), event.timestamp_ticks);
   synced_ = true;
   heard_this_cycle_ = true;
   timed_by_leader_ = true;
@@ -83,6 +86,32 @@ void AnchorDroneRole::on_frame_heard(const uwb::Frame& frame, const uwb::RadioEv
   next_poll_ticks_ = uwb::add40(event.timestamp_ticks, static_cast<int64_t>(us_to_ticks(uint64_t(config_.index - k) * config_.slot_us)));
   next_md_ = static_cast<uint8_t>(frame.dst - config_.first_md_id);
   poll_pending_ = true;
+}
+
+// AD0 announces a changed MD count once, in a broadcast a follower can lose (then it would serve
+// the old count's MDs on every cycle it misses AD0's poll, and after AD0's death for good). The
+// polls that time the follower say it as well: AD_k polls MD 0 … N−1 in turn, one MD per cycle,
+// so a poll of MD j ≥ N means N > j, and a poll of MD 0 exactly one cycle after AD_k's poll of
+// MD k' means N = k' + 1 (a cycle without AD_k's poll — lost, refused, or AD0's broadcast in its
+// slot — tells nothing). With security on, these polls are sealed and counter-protected.
+void AnchorDroneRole::learn_md_count(uint8_t k, uint8_t md, uint64_t rx_ticks) {
+  uint8_t n = config_.mission_drones;
+  if (md >= n) {
+    n = static_cast<uint8_t>(md + 1);
+  } else if (md == 0 && heard_timing_poll_ && timing_poll_ad_ == k && timing_poll_md_ + 1u < n) {
+    const int64_t cycle = static_cast<int64_t>(us_to_ticks(uint64_t{config_.anchors} * config_.slot_us));
+    const int64_t off = uwb::diff40(rx_ticks, timing_poll_ticks_) - cycle;
+    const int64_t half_slot = static_cast<int64_t>(us_to_ticks(config_.slot_us / 2));
+    if (off > -half_slot && off < half_slot) n = static_cast<uint8_t>(timing_poll_md_ + 1);
+  }
+  if (n != config_.mission_drones) {
+    config_.mission_drones = n;
+    ++counters_.md_count_from_polls;
+  }
+  heard_timing_poll_ = true;
+  timing_poll_ad_ = k;
+  timing_poll_md_ = md;
+  timing_poll_ticks_ = rx_ticks;
 }
 
 uwb::TimeoutUs AnchorDroneRole::on_event(uwb::Radio& radio, const uwb::RadioEvent& event) {

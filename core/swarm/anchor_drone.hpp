@@ -34,6 +34,8 @@ struct AnchorDroneCounters {
   uint32_t leader_polls_heard = 0;
   uint32_t leader_polls_missed = 0;  // a follower polled on its predicted schedule
   uint32_t lower_polls_heard = 0;    // follower: cycles timed by a lower follower (AD0 unheard)
+  uint32_t md_count_broadcasts_heard = 0;  // follower: AD0's MD-count broadcasts taken
+  uint32_t md_count_from_polls = 0;        // follower: MD-count changes read from the timing polls
 };
 
 class AnchorDroneRole final : public uwb::EventHandler, public uwb::FrameMonitor {
@@ -51,6 +53,8 @@ class AnchorDroneRole final : public uwb::EventHandler, public uwb::FrameMonitor
   bool running() const { return running_; }
 
   // AD0 only: tell every AD the changed number of mission-drones (a broadcast in AD0's next slot).
+  // A follower that loses the broadcast still learns the count from AD0's polls (on_frame_heard):
+  // they go to MD 0 … N−1 in turn, one per cycle, and are sealed with security on.
   void announce_mission_drones(uint8_t n);
   uint8_t mission_drones() const { return config_.mission_drones; }
 
@@ -87,6 +91,11 @@ class AnchorDroneRole final : public uwb::EventHandler, public uwb::FrameMonitor
   bool timed_by_leader_ = false;   // follower: the pending poll was timed from a heard poll
   NodeTimer node_timer_;
   bool announce_pending_ = false;
+  // Follower: the last poll that timed it (for the MD count read from the polls).
+  bool heard_timing_poll_ = false;
+  uint8_t timing_poll_ad_ = 0, timing_poll_md_ = 0;
+  uint64_t timing_poll_ticks_ = 0;
+  void learn_md_count(uint8_t k, uint8_t md, uint64_t rx_ticks);
 };
 
 }  // namespace landloc::swarm

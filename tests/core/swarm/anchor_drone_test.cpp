@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/swarm/swarm_messages.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
 
 namespace landloc::swarm {
@@ -16,10 +17,32 @@ namespace {
 
 const Eigen::Vector3d kTargets[4] = {{-2, 2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, -2, 0}};
 
+// Loses every MD-count broadcast at one AD (the frame arrives as an RX error, as one that failed
+// its FCS), passes everything else to the role.
+struct LoseMdCount final : uwb::EventHandler {
+  uwb::EventHandler* inner = nullptr;
+  int lost = 0;
+  uwb::TimeoutUs on_event(uwb::Radio& radio, const uwb::RadioEvent& e) override {
+    const bool md_count = e.type == uwb::RadioEventType::RxGood && e.frame_length > 5 &&
+                          (e.data[3] & 0x7F) == static_cast<uint8_t>(uwb::FrameType::UserMessage) &&
+                          e.data[4] == static_cast<uint8_t>(SwarmMessage::MdCount);
+    if (!md_count) return inner->on_event(radio, e);
+    ++lost;
+    uwb::RadioEvent error = e;
+    error.type = uwb::RadioEventType::RxError;
+    error.data = nullptr;
+    error.frame_length = 0;
+    return inner->on_event(radio, error);
+  }
+};
+
+const uint8_t kKey[16] = {0x5e, 0xc1, 0x8a, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+
 struct Swarm {
-  explicit Swarm(int mds, uint64_t seed = 1) : bed(sim::ChannelParams{}, seed) {
+  explicit Swarm(int mds, uint64_t seed = 1, bool secured = false) : bed(sim::ChannelParams{}, seed) {
     for (uint8_t i = 0; i < 4; ++i) {
       sim::UwbDevice& d = bed.add(i, kTargets[i], -12.0 + 7.0 * i);
+      if (secured) d.enable_security(kKey, 1);
       AnchorDroneConfig c;
       c.index = i;
       c.mission_drones = static_cast<uint8_t>(mds);
@@ -32,8 +55,17 @@ struct Swarm {
     for (int j = 0; j < 8; ++j) {
       const double a = j * 0.785;
       mds_.push_back(&bed.add(static_cast<uint8_t>(10 + j), {1.5 * std::cos(a), 1.5 * std::sin(a), 0.8}, 3.0 * j - 10.0));
+      if (secured) mds_.back()->enable_security(kKey, 1);
     }
   }
+  // Every MD-count broadcast is lost at the followers.
+  void lose_md_count_at_followers() {
+    for (int i = 1; i < 4; ++i) {
+      losers[i].inner = roles[i].get();
+      ads[i]->set_handler(&losers[i]);
+    }
+  }
+  LoseMdCount losers[4];
   void start() {
     // Followers first (they must be listening when AD0 polls), then the leader.
     for (int i = 3; i >= 0; --i) ads[i]->arm_timeout(roles[i]->start(ads[i]->radio()));
@@ -93,6 +125,62 @@ TEST(AnchorDrone, EightMdsAfterABroadcastGiveANinetySixMillisecondRound) {
   ASSERT_GT(t.size(), 30u);
   EXPECT_NEAR((t.back() - t.front()) / static_cast<double>(t.size() - 1), 0.096, 0.005);
 }
+
+// Issue 18: AD0 announces a new MD count once. A follower that loses that frame learns the count
+// from AD0's polls (MD j ≥ N: N > j; MD 0 one cycle after MD k: N = k + 1), with and without
+// frame authentication (the polls are then sealed), up and down, and every MD is served.
+class AnchorDroneMdCount : public ::testing::TestWithParam<bool> {};
+
+TEST_P(AnchorDroneMdCount, AFollowerThatLosesTheBroadcastLearnsTheCountFromAd0sPolls) {
+  Swarm s(4, 3, /*secured=*/GetParam());
+  s.lose_md_count_at_followers();
+  s.start();
+  s.bed.run_for(0.5);
+  s.roles[0]->announce_mission_drones(8);
+  s.bed.run_for(0.5);
+  for (int i = 1; i < 4; ++i) {
+    EXPECT_GE(s.losers[i].lost, 1) << "AD" << i << ": the broadcast was not sent or not lost";
+    EXPECT_EQ(s.roles[i]->counters().md_count_broadcasts_heard, 0u);
+    EXPECT_EQ(s.roles[i]->mission_drones(), 8) << "AD" << i;
+    EXPECT_GE(s.roles[i]->counters().md_count_from_polls, 1u);
+  }
+  // The followers now cycle through 8 MDs also on the cycles they miss AD0: with AD0 dead they
+  // keep serving all eight.
+  s.ads[0]->fail();
+  s.bed.run_for(0.5);
+  for (auto* md : s.mds_) md->clear_records();
+  s.bed.run_for(4.8);  // 50 rounds of 8 MDs
+  for (int j = 0; j < 8; ++j) {
+    for (uint8_t i = 1; i < 4; ++i) EXPECT_GE(ranges_from(*s.mds_[j], i), 45) << "MD" << j << " AD" << int(i);
+  }
+  if (GetParam()) {
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(s.ads[i]->auth()->counters().total_rejected(), 0u) << "AD" << i;
+  }
+}
+
+TEST_P(AnchorDroneMdCount, AFollowerThatLosesTheBroadcastOfAFallingCountFollowsIt) {
+  Swarm s(8, 5, /*secured=*/GetParam());
+  s.lose_md_count_at_followers();
+  s.start();
+  s.bed.run_for(1.0);
+  s.roles[0]->announce_mission_drones(3);
+  s.bed.run_for(1.0);
+  for (int i = 1; i < 4; ++i) {
+    EXPECT_GE(s.losers[i].lost, 1) << "AD" << i;
+    EXPECT_EQ(s.roles[i]->mission_drones(), 3) << "AD" << i;
+  }
+  s.ads[0]->fail();
+  s.bed.run_for(0.5);
+  for (auto* md : s.mds_) md->clear_records();
+  s.bed.run_for(3.6);  // 100 rounds of 3 MDs
+  for (int j = 0; j < 3; ++j) {
+    for (uint8_t i = 1; i < 4; ++i) EXPECT_GE(ranges_from(*s.mds_[j], i), 90) << "MD" << j << " AD" << int(i);
+  }
+  for (int j = 3; j < 8; ++j) EXPECT_EQ(ranges_from(*s.mds_[j], 1), 0) << "MD" << j << " is out of the schedule";
+}
+
+INSTANTIATE_TEST_SUITE_P(SecurityOffOn, AnchorDroneMdCount, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "Secured" : "Plain"; });
 
 TEST(AnchorDrone, AFollowerThatMissesAd0KeepsItsSlotAndAdsSleepBetweenSlots) {
   Swarm s(4);
