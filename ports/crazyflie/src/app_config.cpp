@@ -62,6 +62,11 @@ void publish_security_log(const LocoAlgorithm& algo, landloc_sec_log_t* log) {
   log->missingTag = a.rejected[static_cast<int>(uwb::AuthReject::MissingTag)];
   log->truncated = a.rejected[static_cast<int>(uwb::AuthReject::Truncated)];
   log->unknownSender = a.rejected[static_cast<int>(uwb::AuthReject::UnknownSender)];
+  log->mdCntTx = algo.counters().md_count_broadcasts;
+  const swarm::AnchorDroneRole* ad = algo.anchor_role();
+  // A rebuilt role starts its counters again; the log shows the current role's.
+  log->mdCntRx = ad != nullptr ? ad->counters().md_count_broadcasts_heard : 0;
+  log->mdCntPoll = ad != nullptr ? ad->counters().md_count_from_polls : 0;
 }
 
 void takeoff_points_from(const landloc_params_t& p, SlInputs* in) {

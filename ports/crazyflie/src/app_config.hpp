@@ -21,8 +21,9 @@ AppConfig app_config_from(const landloc_params_t& p);
 inline constexpr int kMaxRefusals = 10;
 int config_refusals(const landloc_params_t& p, const char* out[kMaxRefusals]);
 FlightPlan flight_plan_from(const landloc_params_t& p);
-// The deck's task, after every event: the authentication counters into the "landsec" log
-// variables (each a 4-byte counter written whole; the log task reads them one by one).
+// The deck's task, after every event: the authentication counters, and those of the MD-count
+// broadcast, into the "landsec" log variables (each a 4-byte counter written whole; the log task
+// reads them one by one).
 void publish_security_log(const LocoAlgorithm& algo, landloc_sec_log_t* log);
 
 // The app task's 20 ms step (app_main.cpp), for the host tests: the role supervisor's inputs

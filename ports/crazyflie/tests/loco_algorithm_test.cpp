@@ -45,6 +45,10 @@ struct Air {
   double distance_m = 3.0;
   uint16_t antenna_delay = 16436;
   uint32_t frames = 0;
+  // Optional: alters a frame between its sender and the peer (a forger's bit flips, or a loss:
+  // the peer then gets bytes that fail authentication).
+  bool (*alter)(std::vector<uint8_t>& bytes) = nullptr;
+  uint32_t altered = 0;
 
   bool step() {
     for (int s = 0; s < 2; ++s) {
@@ -63,6 +67,7 @@ struct Air {
         const double t_rx = t_tx + distance_m / kC;
         rx.rx_stamp = uwb::add40(fake::device_ticks(rx, t_rx), 2 * antenna_delay);
         rx.rx_data = tx.tx_data;
+        if (alter != nullptr && alter(rx.rx_data)) ++altered;
         rx.mode = FakeMode::Idle;
       }
       ++frames;
@@ -236,6 +241,63 @@ TEST_F(LocoAlgorithmTest, MdCountChangeOnAd0GoesOutAsTheRolesBroadcastAndAFollow
   EXPECT_EQ(air.side[1].algo.counters().md_count_broadcasts, 0u);
   EXPECT_EQ(air.side[1].algo.counters().rebuilds, 1u);
   EXPECT_TRUE(air.side[1].algo.serving());
+}
+
+// Issue 18: the "landsec" log variables (publish_security_log) say what authentication and the
+// MD-count broadcast did: with security on, AD0 seals its polls and its broadcast; a forger's
+// copy of the broadcast (one flipped bit) is rejected at the follower as badMac, which then reads
+// the new count from AD0's sealed polls (mdCntPoll); an intact broadcast is taken (mdCntRx).
+AppConfig secured(AppConfig c, uint8_t epoch) {
+  c.security = true;
+  c.security_epoch = epoch;
+  for (uint8_t b = 0; b < 16; ++b) c.security_key[b] = static_cast<uint8_t>(0xA0 + b);
+  return c;
+}
+
+bool flip_md_count_broadcast(std::vector<uint8_t>& bytes) {
+  const bool md_count = bytes.size() > 5 && bytes[3] == (static_cast<uint8_t>(uwb::FrameType::UserMessage) | 0x80) &&
+                        bytes[4] == static_cast<uint8_t>(swarm::SwarmMessage::MdCount);
+  if (md_count) bytes[5] ^= 0x04;  // n: 8 → 12, under the genuine tag
+  return md_count;
+}
+
+TEST_F(LocoAlgorithmTest, TheLandsecLogCountsRejectionsAndTheMdCountBroadcast) {
+  for (const bool forged : {true, false}) {
+    fake::reset();
+    Air air;  // AD0 and AD1 keyed alike; no MD answers
+    air.side[0].algo.init(&air.side[0].dev, secured(ad_config(0), 3), nullptr, fake_clock);
+    air.side[1].algo.init(&air.side[1].dev, secured(ad_config(1), 5), nullptr, fake_clock);
+    air.side[1].algo.request_serve(kAd0Position);
+    air.side[1].timeout();
+    air.side[0].algo.request_serve(kAd0Position);
+    air.side[0].timeout();
+    air.run();
+    air.advance(fake::now_s + 0.030);
+    if (forged) air.alter = flip_md_count_broadcast;
+    AppConfig changed = secured(ad_config(0), 3);
+    changed.mission_drones = 8;
+    air.side[0].algo.update_config(changed);
+    air.advance(fake::now_s + 0.150);  // the broadcast, then AD0's polls of MD 1 … 7 (12 ms cycle)
+    landloc_sec_log_t ad0{}, follower{};
+    publish_security_log(air.side[0].algo, &ad0);
+    publish_security_log(air.side[1].algo, &follower);
+    EXPECT_EQ(ad0.mdCntTx, 1u);
+    EXPECT_GE(ad0.sealed, 5u);  // the polls and the broadcast
+    EXPECT_EQ(follower.mdCntTx, 0u);
+    EXPECT_GE(follower.accepted, 4u);
+    EXPECT_EQ(follower.replay + follower.staleEpoch + follower.missingTag + follower.truncated + follower.unknownSender, 0u);
+    EXPECT_EQ(air.side[1].algo.anchor_role()->mission_drones(), 8) << (forged ? "forged" : "intact");
+    if (forged) {
+      EXPECT_EQ(air.altered, 1u);
+      EXPECT_EQ(follower.badMac, 1u);
+      EXPECT_EQ(follower.mdCntRx, 0u);
+      EXPECT_GE(follower.mdCntPoll, 1u);
+    } else {
+      EXPECT_EQ(follower.badMac, 0u);
+      EXPECT_EQ(follower.mdCntRx, 1u);
+      EXPECT_EQ(follower.mdCntPoll, 0u);
+    }
+  }
 }
 
 TEST_F(LocoAlgorithmTest, AnMdTakesOffOnceTheServingAdsRangesConvergedOnTheDecksOwnTimeline) {

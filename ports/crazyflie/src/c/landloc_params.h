@@ -75,6 +75,11 @@ typedef struct {
   uint32_t missingTag;    /* rejected: a trusted frame type without authentication */
   uint32_t truncated;     /* rejected: too short for the trailer */
   uint32_t unknownSender; /* rejected: source id not admitted */
+  /* The MD-count broadcast (AD0 -> all ADs, a sealed UserMessage with security on): */
+  uint32_t mdCntTx;       /* AD0: MD-count changes sent as the broadcast */
+  uint32_t mdCntRx;       /* follower: MD-count broadcasts accepted and taken */
+  uint32_t mdCntPoll;     /* follower: MD-count changes read from AD0's (sealed) polls instead:
+                           * the broadcast was lost or rejected (core/swarm/anchor_drone.hpp) */
 } landloc_sec_log_t;
 
 extern landloc_sec_log_t landlocSecLog;
