@@ -6,7 +6,10 @@
 //   mode bit 0: open the frame twice (a replay);  bit 1: then open a copy with the byte at the
 //   flip position (within the signed bytes) XORed with the mask;  bit 2: the same again through
 //   the beacon path (core/swarm/beacon/beacon_auth.hpp: open_encoded, then decode_beacon) on a
-//   second receiver.
+//   second receiver;  bit 3: the same again through the broadcast DS-TWR path
+//   (core/swarm/broadcast_twr/broadcast_auth.hpp: open_broadcast, then the response or final
+//   decoder, as the frame's type byte says; 0x0A for any other type) on a third receiver, and
+//   the frame once through open_broadcast without security.
 // Properties checked besides "no crash, no UB" (each traps on violation):
 // - An accepted frame is either a plain frame of an untrusted type, decoded as decode_frame
 //   decodes it, or a flagged frame of a trusted type whose tag an independent AES-CMAC confirms,
@@ -18,6 +21,10 @@
 // - Beacon path: an accepted beacon was flagged (type 0x88), its tag confirms, and it is what
 //   decode_beacon reads from the frame with the flag cleared and the trailer removed; the same
 //   replay and flip properties hold.
+// - Broadcast path: an accepted response or final was flagged (0x8A / 0x8B), its tag confirms,
+//   and the plain copy is the frame with the flag cleared, the trailer removed and the FCS kept;
+//   a rejection is counted once, NotOurs never; replay and flip as above. Without security only
+//   an unflagged frame of the type is ours, copied unchanged.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -25,6 +32,8 @@
 
 #include "core/security/cmac.hpp"
 #include "core/swarm/beacon/beacon_auth.hpp"
+#include "core/swarm/broadcast_twr/broadcast_auth.hpp"
+#include "core/swarm/broadcast_twr/broadcast_frames.hpp"
 #include "core/uwb/frame_auth.hpp"
 
 namespace {
@@ -90,6 +99,59 @@ swarm::BeaconOpen open_beacon_checked(uwb::FrameAuth& rx, const uint8_t* data, s
   return r;
 }
 
+// The broadcast type a frame is opened as: its own when it is a response or a final (flagged or
+// not), the response otherwise (then NotOurs).
+uint8_t broadcast_type_of(const std::vector<uint8_t>& frame) {
+  const uint8_t t = frame.size() > 3 ? static_cast<uint8_t>(frame[3] & ~uwb::kAuthFlag) : 0;
+  return t == swarm::kBroadcastFinalType ? t : swarm::kBroadcastResponseType;
+}
+
+// Runs the type's decoder on an opened frame (its verdict is the role's business; it must not
+// read past the frame) and returns whether it decoded.
+bool decode_broadcast(uint8_t type, const uint8_t* plain, size_t length) {
+  uint8_t src = 0, dst = 0;
+  if (type == swarm::kBroadcastFinalType) {
+    swarm::BroadcastFinal f;
+    return swarm::decode_broadcast_final(plain, length, &src, &f) == swarm::BroadcastDecodeStatus::Ok;
+  }
+  swarm::BroadcastResponse r;
+  return swarm::decode_broadcast_response(plain, length, &src, &dst, &r) == swarm::BroadcastDecodeStatus::Ok;
+}
+
+swarm::BroadcastOpen open_broadcast_checked(uwb::FrameAuth* rx, const uint8_t* data, size_t size) {
+  const std::vector<uint8_t> frame(data, data + size);
+  const uint8_t type = broadcast_type_of(frame);
+  const uint32_t before = rx != nullptr ? rx->counters().total_rejected() : 0;
+  std::vector<uint8_t> plain(size + 1, 0xA5);
+  size_t plain_length = 0;
+  const swarm::BroadcastOpen r = swarm::open_broadcast(rx, type, data, size, plain.data(), &plain_length);
+  if (rx != nullptr) {
+    const uint32_t after = rx->counters().total_rejected();
+    check(after == before + (r == swarm::BroadcastOpen::Rejected ? 1u : 0u));
+  } else {
+    check(r != swarm::BroadcastOpen::Rejected);
+  }
+  if (r != swarm::BroadcastOpen::Ok) return r;
+  check(plain_length <= size);
+  if (rx == nullptr) {
+    check(data[3] == type && plain_length == size && std::memcmp(plain.data(), data, size) == 0);
+  } else {
+    check(size >= uwb::kMinFrameLength + uwb::kAuthTrailerLength && data[3] == (type | uwb::kAuthFlag));
+    check(plain_length == size - uwb::kAuthTrailerLength);
+    security::Cmac cmac;
+    cmac.set_key(kFuzzKey);
+    const size_t signed_length = size - uwb::kFcsLength - uwb::kTagLength;
+    check(cmac.verify(data, signed_length, data + signed_length, uwb::kTagLength));
+    const size_t body = plain_length - uwb::kFcsLength;
+    check(plain[3] == type && std::memcmp(plain.data(), data, 3) == 0);
+    check(std::memcmp(plain.data() + 4, data + 4, body - 4) == 0);
+    check(plain[body] == data[size - 2] && plain[body + 1] == data[size - 1]);
+  }
+  check(plain[plain_length] == 0xA5);  // nothing written past the plain frame
+  decode_broadcast(type, plain.data(), plain_length);
+  return r;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* input, size_t size) {
@@ -128,6 +190,26 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* input, size_t size) {
       altered[at] = static_cast<uint8_t>(altered[at] ^ flip_mask);
       const swarm::BeaconOpen r = open_beacon_checked(brx, altered.data(), altered.size());
       if (beacon_ok) check(r != swarm::BeaconOpen::Ok);
+    }
+  }
+  if (mode & 8) {
+    open_broadcast_checked(nullptr, frame.data(), frame.size());
+    uwb::FrameAuth arx;
+    arx.set_key(kFuzzKey, 0);
+    const bool broadcast_ok = open_broadcast_checked(&arx, frame.data(), frame.size()) == swarm::BroadcastOpen::Ok;
+    if (mode & 1) {
+      const swarm::BroadcastOpen again = open_broadcast_checked(&arx, frame.data(), frame.size());
+      if (broadcast_ok) {
+        check(again == swarm::BroadcastOpen::Rejected);
+        check(arx.counters().rejected[static_cast<int>(uwb::AuthReject::Replay)] == 1);
+      }
+    }
+    if ((mode & 2) && frame.size() > uwb::kFcsLength && flip_mask != 0) {
+      std::vector<uint8_t> altered = frame;
+      const size_t at = flip_at % (altered.size() - uwb::kFcsLength);
+      altered[at] = static_cast<uint8_t>(altered[at] ^ flip_mask);
+      const swarm::BroadcastOpen r = open_broadcast_checked(&arx, altered.data(), altered.size());
+      if (broadcast_ok) check(r != swarm::BroadcastOpen::Ok);
     }
   }
   return 0;

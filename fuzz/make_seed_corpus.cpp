@@ -20,6 +20,8 @@
 #include <vector>
 
 #include "core/swarm/beacon/beacon_auth.hpp"
+#include "core/swarm/broadcast_twr/broadcast_auth.hpp"
+#include "core/swarm/broadcast_twr/broadcast_frames.hpp"
 #include "core/swarm/swarm_messages.hpp"
 #include "core/uwb/frame.hpp"
 #include "core/uwb/frame_auth.hpp"
@@ -165,6 +167,41 @@ Seeds frame_auth_seeds() {
   s.emplace_back("gen_beacon_sealed.bin", beacon_seed(&tx, 5, 0, 0));
   s.emplace_back("gen_beacon_sealed_flipped.bin", beacon_seed(&tx, 6, 9, 0x01));
   s.emplace_back("gen_beacon_plain.bin", beacon_seed(nullptr, 4, 0, 0));
+  // Broadcast DS-TWR (mode bit 3: the broadcast path): a response and a 4-AD final, sealed, then
+  // flipped, replayed, plain (MissingTag with security, ours without) and cut short.
+  const auto broadcast_seed = [&](bool final_frame, bool seal, uint8_t mode, uint8_t at, uint8_t mask, size_t cut) {
+    Bytes b(uwb::kMaxFrameLength, 0);
+    size_t n = 0;
+    if (final_frame) {
+      swarm::BroadcastFinal f;
+      f.seq = 41;
+      f.poll_tx = 0xFFFFFFFF00ull;
+      f.final_tx = 0x0000123456ull;
+      f.entry_count = 4;
+      for (uint8_t i = 0; i < 4; ++i) f.entries[i] = {i, 0x00000AB000ull + 997u * i};
+      n = swarm::encode_broadcast_final(f, 12, b.data(), b.size());
+    } else {
+      swarm::BroadcastResponse r;
+      r.seq = 41;
+      r.position_mm[0] = -2000;
+      r.position_mm[1] = 2000;
+      r.position_mm[2] = 30;
+      r.last_seq = 40;
+      r.last_range_mm = 2718;
+      n = swarm::encode_broadcast_response(r, 2, 12, b.data(), b.size());
+    }
+    if (n == 0) std::abort();
+    if (seal) n = swarm::seal_broadcast(&tx, b.data(), n, b.size());
+    if (n == 0 || cut >= n) std::abort();
+    b.resize(n + uwb::kFcsLength - cut);
+    b.insert(b.begin(), {mode, at, mask});
+    return b;
+  };
+  s.emplace_back("gen_broadcast_response_sealed.bin", broadcast_seed(false, true, 9, 0, 0, 0));
+  s.emplace_back("gen_broadcast_response_flipped.bin", broadcast_seed(false, true, 10, 5, 0x40, 0));
+  s.emplace_back("gen_broadcast_response_plain.bin", broadcast_seed(false, false, 9, 0, 0, 0));
+  s.emplace_back("gen_broadcast_final_sealed.bin", broadcast_seed(true, true, 11, 30, 0x01, 0));
+  s.emplace_back("gen_broadcast_final_truncated.bin", broadcast_seed(true, true, 8, 0, 0, 9));
   return s;
 }
 

@@ -323,6 +323,13 @@ TEST(Attacker, SecurityWithoutKeyIsAClearError) {
   const ScenarioResult t = parse_scenario("system: ideal-landing\nranging: {mode: tdoa}\nsecurity: {enabled: true}\n", "x.yaml");
   EXPECT_FALSE(t.ok);
   EXPECT_NE(t.error.find("security.key_hex"), std::string::npos) << t.error;
+  // And broadcast DS-TWR.
+  c.ranging.mode = RangingMode::BroadcastTwr;
+  EXPECT_NE(run_mission(c).error.find("key_hex"), std::string::npos);
+  const ScenarioResult b =
+      parse_scenario("system: ideal-landing\nranging: {mode: broadcast-twr}\nsecurity: {enabled: true}\n", "x.yaml");
+  EXPECT_FALSE(b.ok);
+  EXPECT_NE(b.error.find("security.key_hex"), std::string::npos) << b.error;
 }
 
 }  // namespace
