@@ -101,7 +101,7 @@ void Drone::tick() {
   }
   const Setpoint sp = commander_.setpoint(time_s());
   // Motors off on the floor: the firmware knows it stands still (zero-velocity update, 10 Hz).
-  if (!sp.motors_on && ticks_ % 100 == 0) estimator_.add_at_rest(t_us);
+  if (config_.at_rest_updates && !sp.motors_on && ticks_ % 100 == 0) estimator_.add_at_rest(t_us);
   MotorRpm rpm = {0, 0, 0, 0};
   if (sp.motors_on) {
     rpm = controller_.update(control_state(), sp, dt);

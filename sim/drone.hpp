@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/estimation/ekf/estimator.hpp"
+#include "core/estimation/ekf/estimator_profile.hpp"
 #include "core/swarm/mission_drone.hpp"
 #include "sim/event_queue.hpp"
 #include "sim/sensors/flow_sensor.hpp"
@@ -38,6 +39,11 @@ struct DroneConfig {
   FlowSensorParams flow{};
   TofSensorParams tof{};
   est::EstimatorConfig estimator{};
+  // Which profile `estimator` (and the σ's below) came from (sim/drone_estimator_profile.hpp).
+  est::EstimatorProfile estimator_profile = est::EstimatorProfile::Landloc;
+  // With the motors off on the floor the drone fuses a zero-velocity update (10 Hz): landloc's
+  // firmware does, the stock estimator does not.
+  bool at_rest_updates = true;
   // The stock switch of motion model: a supervisor-like detector (motors over idle, 2 s
   // hysteresis) tells the estimator when it flies (thrust-axis model) and when it stands (full
   // accelerometer, attitude reversion), as supervisorIsFlying() does on the Crazyflie. Off: the

@@ -12,6 +12,7 @@
 #include "sim/mission_security.hpp"
 #include "sim/paper_layout.hpp"
 #include "sim/broadcast_twr_ranging.hpp"
+#include "sim/drone_estimator_profile.hpp"
 #include "sim/self_surveying.hpp"
 #include "sim/tdoa_ranging.hpp"
 #include "sim/uwb/uwb_testbed.hpp"
@@ -48,6 +49,8 @@ MissionResult run_mission(const MissionConfig& cfg) {
   MissionResult out;
   out.system = cfg.system;
   out.ranging_mode = cfg.ranging.mode;
+  out.md_estimator = cfg.md_estimator;
+  out.ad_estimator = cfg.ad_estimator;
   if (cfg.mission_drones < 1 || cfg.mission_drones > swarm::kMaxMissionDrones) {
     out.error = "mission_drones must be between 1 and " + std::to_string(swarm::kMaxMissionDrones);
     return out;
@@ -110,6 +113,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     DroneConfig c;
     c.key = 100u + static_cast<uint32_t>(i);
     c.stock_flying_switch = cfg.stock_flying_switch;
+    apply_estimator_profile(cfg.ad_estimator, &c);
     const Eigen::Vector3d target(kAdTargets[i].x(), kAdTargets[i].y(), 0.0);
     out.ads[i].target = target;
     // Every drone is put down by hand with a heading error its EKF does not know (own stream, so
@@ -308,6 +312,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     DroneConfig c;
     c.key = 200u + static_cast<uint32_t>(j);
     c.stock_flying_switch = cfg.stock_flying_switch;
+    apply_estimator_profile(cfg.md_estimator, &c);
     c.start_position = {cfg.circle_radius_m * std::cos(phase), cfg.circle_radius_m * std::sin(phase), 0.0};
     c.known_start = false;
     c.unknown_start_xy_std_m = 2.0;

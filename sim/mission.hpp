@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "core/estimation/ekf/estimator_profile.hpp"
 #include "core/swarm/asl/asl_role.hpp"
 #include "sim/drone.hpp"
 #include "sim/ranging_mode.hpp"
@@ -112,6 +113,10 @@ struct MissionConfig {
   // Every drone's estimator switches motion model on a supervisor-like flying detector, as the
   // stock Crazyflie (DroneConfig::stock_flying_switch).
   bool stock_flying_switch = false;
+  // The estimator profile each role's drones run (scenario key `estimator`,
+  // sim/drone_estimator_profile.hpp): landloc's own, or the stock Crazyflie estimator's.
+  est::EstimatorProfile md_estimator = est::EstimatorProfile::Landloc;
+  est::EstimatorProfile ad_estimator = est::EstimatorProfile::Landloc;
   RangingConfig ranging{};         // scenario key `ranging` (issue 14); default: the paper's TDMA
   FaultConfig faults{};
   SecurityConfig security{};
@@ -141,6 +146,8 @@ struct MissionResult {
   std::string error;  // empty when the mission completed
   System system = System::IdealLanding;
   RangingMode ranging_mode = RangingMode::TdmaTwr;
+  est::EstimatorProfile md_estimator = est::EstimatorProfile::Landloc;  // MissionConfig's, as run
+  est::EstimatorProfile ad_estimator = est::EstimatorProfile::Landloc;
   std::vector<AdOutcome> ads;
   std::vector<MdOutcome> mds;
   double circle_from_s = 0.0, circle_to_s = 0.0;  // the evaluation window (cruise part of the circle)

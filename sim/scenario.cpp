@@ -12,6 +12,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/estimation/ekf/estimator_profile.hpp"
 #include "core/swarm/tdma_schedule.hpp"
 
 namespace landloc::sim {
@@ -164,7 +165,7 @@ ScenarioResult parse_scenario_document(const YAML::Node& root, const ScenarioLoc
   Reader in(locate);
   MissionConfig& c = r.config;
   in.only_keys(root, "", {"system", "mission_drones", "seed", "circle", "anchors", "tdma", "asl", "channel", "faults",
-                      "ranging", "security"});
+                      "ranging", "security", "estimator"});
   const YAML::Node sys = root["system"];
   if (!sys) {
     in.fail(root, "system", "missing (ideal-landing, automatic-landing, self-localizing, self-surveying or lps)");
@@ -206,6 +207,30 @@ ScenarioResult parse_scenario_document(const YAML::Node& root, const ScenarioLoc
     }
     // Every AD beacons once per cycle in a 500 µs slot: six (LPS) need 3 ms (core/swarm/beacon).
     in.integer(s, "ranging", "beacon_cycle_us", 3000, 100000, &c.ranging.beacon.cycle_us);
+  }
+  if (in.section(root, "estimator", &s)) {
+    // `profile` for every drone; a role's own map (mission_drones, anchor_drones) overrides it.
+    in.only_keys(s, "estimator", {"profile", "mission_drones", "anchor_drones"});
+    const auto profile = [&](const YAML::Node& map, const std::string& where, est::EstimatorProfile* out) {
+      const YAML::Node k = map["profile"];
+      if (!k) return;
+      if (!k.IsScalar() || !est::parse_estimator_profile(k.Scalar().c_str(), out)) {
+        in.fail(k, where + ".profile", "must be landloc, crazyflie-stock or crazyflie-general-purpose, got '" +
+                                           (k.IsScalar() ? k.Scalar() : std::string("a non-scalar")) + "'");
+      }
+    };
+    est::EstimatorProfile every = c.md_estimator;
+    profile(s, "estimator", &every);
+    c.md_estimator = c.ad_estimator = every;
+    YAML::Node role;
+    if (in.section(s, "mission_drones", &role, "estimator")) {
+      in.only_keys(role, "estimator.mission_drones", {"profile"});
+      profile(role, "estimator.mission_drones", &c.md_estimator);
+    }
+    if (in.section(s, "anchor_drones", &role, "estimator")) {
+      in.only_keys(role, "estimator.anchor_drones", {"profile"});
+      profile(role, "estimator.anchor_drones", &c.ad_estimator);
+    }
   }
   if (in.section(root, "asl", &s)) {
     in.only_keys(s, "asl", {"measurements_per_pair"});

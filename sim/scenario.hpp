@@ -16,6 +16,8 @@
 //              late_md_join_s: 8, ad_failure: {index: 2, after_s: 5}, asl_leader_failure: false,
 //              attacker: {rate_hz: 200, kinds: [replay, forge-coordinates, md-count, asl]}}
 //   security: {enabled: false, key_hex: "<32 hex digits>", reboot_after_s: 10}   # issue 18
+//   estimator: {profile: landloc}  # or crazyflie-stock, crazyflie-general-purpose: every drone;
+//                                  # per role: {mission_drones: {profile: …}, anchor_drones: {profile: …}}
 #pragma once
 
 #include <functional>

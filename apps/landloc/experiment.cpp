@@ -177,6 +177,7 @@ nlohmann::json summary_json(const sim::MissionResult& r, const RunMetrics& m) {
   j["system"] = sim::to_string(r.system);
   j["mission_drones"] = r.mds.size();
   j["ranging_mode"] = sim::to_string(r.ranging_mode);
+  j["estimator_profile"] = {{"mission_drones", est::to_string(r.md_estimator)}, {"anchor_drones", est::to_string(r.ad_estimator)}};
   j["evaluation_window_s"] = {r.circle_from_s, r.circle_to_s};
   j["l_rmse_m"] = m.l_rmse_m;
   j["c_rmse_m"] = m.c_rmse_m;

@@ -16,8 +16,11 @@ namespace landloc {
 namespace {
 
 // Flies a short mission, writes MD 0's uSD log, reads it back and replays it as the drone ran.
-void expect_replay_retraces_the_online_estimate(bool stock_flying_switch) {
+// `profile`: the MDs' estimator profile, replayed with `replay --profile`'s settings.
+void expect_replay_retraces_the_online_estimate(bool stock_flying_switch,
+                                                est::EstimatorProfile profile = est::EstimatorProfile::Landloc) {
   sim::MissionConfig c;
+  c.md_estimator = profile;
   c.system = sim::System::IdealLanding;
   c.mission_drones = 2;
   c.circle_duration_s = 8.0;
@@ -58,9 +61,14 @@ void expect_replay_retraces_the_online_estimate(bool stock_flying_switch) {
   eval::ReplayConfig cfg;
   for (const auto& r : md.range_log) cfg.anchors[r.anchor_id] = r.anchor_m.cast<double>();
   cfg.tag_offset_m.setZero();
-  cfg.estimator = est::EstimatorConfig{};
-  if (!stock_flying_switch) cfg.use_full_accelerometer();
-  cfg.range_std_m = 0.13f;  // sim/drone.hpp
+  if (profile == est::EstimatorProfile::Landloc) {
+    cfg.estimator = est::EstimatorConfig{};
+    if (!stock_flying_switch) cfg.use_full_accelerometer();
+    cfg.range_std_m = 0.13f;  // sim/drone.hpp
+    cfg.flow_std_px = 0.135f;
+  } else {
+    cfg.use_profile(profile);  // what `landloc replay --profile` runs
+  }
   cfg.initial_xy_std_m = 2.0;
   const eval::ReplayResult r = eval::replay_log(log, cfg);
   ASSERT_TRUE(r.error.empty()) << r.error;
@@ -85,8 +93,12 @@ void expect_replay_retraces_the_online_estimate(bool stock_flying_switch) {
   ::testing::Test::RecordProperty("replay_rmse_xy_m", std::to_string(r.rmse_xy_m));
   // Float tolerance: the log rounds gyro/accelerometer through deg/s and g in float32 and ToF to
   // whole mm, and it does not carry the on-line zero-velocity updates on the floor; by the circle
-  // those traces are gone (measured: 0.04 mm RMS).
-  EXPECT_LT(rms_difference, 1e-3);
+  // those traces are gone (measured: 0.04 mm RMS). The stock profile: 7.8 mm, steady over the
+  // circle (6.2–8.1 mm at 1 s steps), not isolated; the stock filter predicts on a fixed 10 ms grid
+  // and fuses on a state up to 10 ms old (no predict-before-update), so it keeps what the log does
+  // not carry exactly (the replay skips the first flow record after a gap, e.g. at take-off; the
+  // log rounds times to whole µs) where landloc's filter, predicting to the measurement, does not.
+  EXPECT_LT(rms_difference, profile == est::EstimatorProfile::Landloc ? 1e-3 : 0.015);
   EXPECT_LT(r.rmse_xy_m, 0.15);
 }
 
@@ -94,6 +106,12 @@ TEST(EvalSimLog, ASimulatedFlightReplaysLikeTheOnlineRun) { expect_replay_retrac
 
 // With the stock switch of motion model the log carries the flying state and the replay follows it.
 TEST(EvalSimLog, AFlyingSwitchingFlightReplaysLikeTheOnlineRun) { expect_replay_retraces_the_online_estimate(true); }
+
+// MDs on the stock profile (scenario key `estimator`) run the filter `replay --profile
+// crazyflie-stock` runs: the flying switch (the profile turns it on), the σ's, the outlier rule.
+TEST(EvalSimLog, AStockProfileFlightReplaysLikeReplayProfileStock) {
+  expect_replay_retraces_the_online_estimate(true, est::EstimatorProfile::CrazyflieStock);
+}
 
 }  // namespace
 }  // namespace landloc

@@ -56,6 +56,26 @@ TEST(Scenario, RangingModeDefaultsToThePapersTdmaAndParsesTdoa) {
   EXPECT_EQ(b.config.ranging.mode, RangingMode::BroadcastTwr);
 }
 
+TEST(Scenario, EstimatorProfilesPerRole) {
+  const ScenarioResult d = parse_scenario("system: lps\n", "d.yaml");
+  ASSERT_TRUE(d.ok) << d.error;
+  EXPECT_EQ(d.config.md_estimator, est::EstimatorProfile::Landloc);
+  EXPECT_EQ(d.config.ad_estimator, est::EstimatorProfile::Landloc);
+  const ScenarioResult all = parse_scenario("system: automatic-landing\nestimator: {profile: crazyflie-stock}\n", "a.yaml");
+  ASSERT_TRUE(all.ok) << all.error;
+  EXPECT_EQ(all.config.md_estimator, est::EstimatorProfile::CrazyflieStock);
+  EXPECT_EQ(all.config.ad_estimator, est::EstimatorProfile::CrazyflieStock);
+  const ScenarioResult mixed = parse_scenario(
+      "system: automatic-landing\nestimator:\n  profile: crazyflie-stock\n  anchor_drones: {profile: landloc}\n", "m.yaml");
+  ASSERT_TRUE(mixed.ok) << mixed.error;
+  EXPECT_EQ(mixed.config.md_estimator, est::EstimatorProfile::CrazyflieStock);
+  EXPECT_EQ(mixed.config.ad_estimator, est::EstimatorProfile::Landloc);
+  const ScenarioResult md = parse_scenario("system: lps\nestimator: {mission_drones: {profile: crazyflie-stock}}\n", "md.yaml");
+  ASSERT_TRUE(md.ok) << md.error;
+  EXPECT_EQ(md.config.md_estimator, est::EstimatorProfile::CrazyflieStock);
+  EXPECT_EQ(md.config.ad_estimator, est::EstimatorProfile::Landloc);
+}
+
 TEST(Scenario, DefaultsFillWhatIsNotGiven) {
   const ScenarioResult r = parse_scenario("system: lps\n");
   ASSERT_TRUE(r.ok) << r.error;
@@ -161,6 +181,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"system: lps\nfaults:\n  attacker: {rate_hz: 10, kinds: replay}\n", "faults.attacker.kinds", 3},
         BadCase{"system: lps\nfaults:\n  attacker: {rate_hz: 10, kinds: []}\n", "faults.attacker.kinds", 3},
         BadCase{"system: lps\nfaults:\n  attacker: 5\n", "faults.attacker", 3},
+        // Issue 16: the estimator profile per role.
+        BadCase{"system: lps\nestimator:\n  profile: stock\n", "estimator.profile", 3},  // unknown profile
+        BadCase{"system: lps\nestimator:\n  profile: [landloc]\n", "estimator.profile", 3},  // wrong type
+        BadCase{"system: lps\nestimator: crazyflie-stock\n", "estimator", 2},  // not a map
+        BadCase{"system: lps\nestimator:\n  mission_drones: {profile: kalman}\n", "estimator.mission_drones.profile", 3},
+        BadCase{"system: lps\nestimator:\n  anchors: {profile: landloc}\n", "estimator.anchors", 3},  // unknown role
+        BadCase{"system: lps\nestimator:\n  anchor_drones: crazyflie-stock\n", "estimator.anchor_drones", 3},
+        BadCase{"system: lps\nestimator:\n  mission_drones: {profile: landloc, sigma: 1}\n", "estimator.mission_drones.sigma", 3},
         BadCase{"- system: lps\n", "map", 1},                                             // not a map at all
         BadCase{"system: lps\ncircle: {radius_m: 1.5\n", "YAML", 3},  // broken YAML: where the parser stopped
         // Found by fuzz/scenario_parser_fuzz.cpp: a map as a key used to end the program.
