@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // landloc: the paper's experiments in simulation.
 //   landloc run SCENARIO.yaml --out DIR      one mission: summary.json, md<j>.csv, ranges.csv
-//   landloc reproduce --out DIR              the paper's matrix, table, results.json, figures
+//   landloc reproduce --out DIR [--profile P] the paper's matrix, table, results.json, figures
 //   landloc faults DIR --out OUT             fault scenarios against their fault-free twins
 //   landloc rates --out OUT                  what the MDs' update rate costs, under channel variants
 //   landloc view DIR                         DIR/view.html: a 3D viewer of a run or replay output
@@ -227,8 +227,13 @@ const char* paper_cell(sim::System s, int n) {
 }
 
 int reproduce_command(const std::string& out_dir, int repetitions, double circle_s, int jobs, bool figures,
-                      bool stock_flying_switch, const std::vector<std::string>& only_systems) {
+                      bool stock_flying_switch, const std::vector<std::string>& only_systems, const std::string& profile_name) {
   if (repetitions < 1 || repetitions > 100) return fail("--repetitions must be within 1..100");
+  est::EstimatorProfile profile = est::EstimatorProfile::Landloc;
+  if (!est::parse_estimator_profile(profile_name.c_str(), &profile)) {
+    return fail("--profile: unknown profile '" + profile_name +
+                "' (landloc, crazyflie-stock, crazyflie-general-purpose)");
+  }
   if (circle_s < 5 || circle_s > 600) return fail("--circle-s must be within 5..600");
   // Self-surveying (issue 15) last: the paper's four systems' rows stay as they were.
   const sim::System systems[] = {sim::System::IdealLanding, sim::System::AutomaticLanding, sim::System::SelfLocalizing,
@@ -266,6 +271,7 @@ int reproduce_command(const std::string& out_dir, int repetitions, double circle
     c.seed = 1 + static_cast<uint64_t>(work[k].rep);  // the same seeds for every system
     c.circle_duration_s = circle_s;
     c.stock_flying_switch = stock_flying_switch;
+    c.md_estimator = c.ad_estimator = profile;  // every drone on the one profile
     const sim::MissionResult r = sim::run_mission(c);
     metrics[k] = app::measure(r, &errors[k]);
     const size_t d = ++done;
@@ -284,6 +290,7 @@ int reproduce_command(const std::string& out_dir, int repetitions, double circle
   std::fprintf(stderr, "\n");
 
   nlohmann::json rows = nlohmann::json::array();
+  if (profile != est::EstimatorProfile::Landloc) std::printf("\nevery drone on the estimator profile %s\n", est::to_string(profile));
   std::printf("\n%-18s %3s | %-16s %6s | %-14s | %-14s | %-12s | %-9s | %-8s\n", "system", "MDs", "l-RMSE (cm)", "paper",
               "c-RMSE (cm)", "landing (cm)", "shift (cm)", "round(ms)", "MD UWB W");
   size_t k = 0;
@@ -301,7 +308,8 @@ int reproduce_command(const std::string& out_dir, int repetitions, double circle
         }
       }
       if (runs.empty()) continue;
-      const nlohmann::json row = app::aggregate(s, n, runs);
+      nlohmann::json row = app::aggregate(s, n, runs);
+      row["estimator_profile"] = est::to_string(profile);
       rows.push_back(row);
       const auto cm = [](const nlohmann::json& v) {
         char b[32];
@@ -319,7 +327,8 @@ int reproduce_command(const std::string& out_dir, int repetitions, double circle
               "(8 MDs); round 48 / 96 ms; MD UWB 342 mW (8 MDs); ASL 5.7 s\n");
   std::string error;
   if (!app::make_directory(out_dir, &error)) return fail(error);
-  const nlohmann::json results = {{"rows", rows}, {"stock_flying_switch", stock_flying_switch}};
+  const nlohmann::json results = {
+      {"rows", rows}, {"stock_flying_switch", stock_flying_switch}, {"estimator_profile", est::to_string(profile)}};
   if (!app::write_file_atomically(out_dir + "/results.json", results.dump(2) + "\n", &error)) return fail(error);
   if (figure_md &&
       !app::write_file_atomically(out_dir + "/trajectory_automatic_md0.csv", app::trajectory_csv(*figure_md), &error)) {
@@ -364,6 +373,9 @@ int main(int argc, char** argv) {
   bool flying_switch = false;
   rep->add_flag("--stock-flying-switch", flying_switch,
                 "every drone's EKF switches motion model on a supervisor-like flying detector, as the stock Crazyflie");
+  std::string reproduce_profile = "landloc";
+  rep->add_option("--profile", reproduce_profile,
+                  "every drone's estimator profile: landloc (default), crazyflie-stock, crazyflie-general-purpose");
   std::string log_path, anchors_path, tag_offset;
   bool init_from_truth = false;
   auto* replay = app.add_subcommand("replay", "run core's EKF offline over a Crazyflie uSD log");
@@ -440,5 +452,5 @@ int main(int argc, char** argv) {
   if (*rc) return app::rates_command(rates);
   if (*run) return run_command(scenario, out, usd_logs);
   if (*replay) return replay_command(log_path, anchors_path, tag_offset, init_from_truth, features, out, !no_figures);
-  return reproduce_command(out, repetitions, circle_s, jobs, !no_figures, flying_switch, only_systems);
+  return reproduce_command(out, repetitions, circle_s, jobs, !no_figures, flying_switch, only_systems, reproduce_profile);
 }
