@@ -199,7 +199,11 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
   double sq = 0, sq_xy = 0, sq_z = 0;
   for (const Item& it : items) {
     const double t_log_s = static_cast<double>(it.t - t0) * 1e-6;
-    if (t_log_s < cfg.from_s) continue;
+    if (t_log_s < cfg.from_s) {
+      // The flying state is written on change: one set before the window still holds in it.
+      if (streams[it.stream].kind == kFlying) e.set_flying((*streams[it.stream].cols[0])[it.index] != 0.0);
+      continue;
+    }
     if (t_log_s > cfg.to_s) break;
     while (next_flying_change < r.flying_from_tof.size() && r.flying_from_tof[next_flying_change].t_us <= it.t) {
       e.set_flying(r.flying_from_tof[next_flying_change++].flying);
