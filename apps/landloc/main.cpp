@@ -242,8 +242,13 @@ int reproduce_command(const std::string& out_dir, int repetitions, double circle
     sim::System s;
     if (!sim::parse_system(name, &s)) return fail("--systems: unknown system '" + name + "'");
   }
+  // Under another profile than landloc's the default is the paper's four systems: self-surveying
+  // (not the paper's) needs landloc's zero-velocity update, its waiting ADs standing with the motors
+  // off (on crazyflie-stock, 20 seeds: landing error 3.0 m, one seed's survey fails); `--systems
+  // self-surveying` still runs it.
   const auto selected = [&](sim::System s) {
-    return only_systems.empty() || std::find(only_systems.begin(), only_systems.end(), sim::to_string(s)) != only_systems.end();
+    if (only_systems.empty()) return s != sim::System::SelfSurveying || profile == est::EstimatorProfile::Landloc;
+    return std::find(only_systems.begin(), only_systems.end(), sim::to_string(s)) != only_systems.end();
   };
   const int counts[] = {4, 8};
   struct Job {
