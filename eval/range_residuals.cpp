@@ -153,4 +153,23 @@ double robust_sigma(const ResidualSeries& series, double clip_m) {
   return 1.4826 * median(v);
 }
 
+ResidualTail residual_tail(const ResidualSeries& series, double k_sigma, double clip_m, double fixed_m) {
+  ResidualTail t;
+  if (series.samples.empty()) return t;
+  t.robust_sigma_m = robust_sigma(series, clip_m);
+  t.threshold_m = k_sigma * t.robust_sigma_m;
+  std::vector<double> beyond;
+  size_t fixed = 0;
+  for (const auto& s : series.samples) {
+    const double a = std::abs(s.r_m);
+    if (a > t.threshold_m) beyond.push_back(a);
+    if (a > fixed_m) ++fixed;
+  }
+  const auto n = static_cast<double>(series.samples.size());
+  t.share = static_cast<double>(beyond.size()) / n;
+  t.share_beyond_fixed = static_cast<double>(fixed) / n;
+  if (!beyond.empty()) t.median_size_m = median(beyond);
+  return t;
+}
+
 }  // namespace landloc::eval

@@ -49,4 +49,16 @@ std::vector<CorrelationPoint> residual_autocorrelation(const ResidualSeries& ser
 // Robust σ (1.4826 · MAD) of the residuals within ±clip.
 double robust_sigma(const ResidualSeries& series, double clip_m);
 
+// The gross errors of a series (what a channel's tail must reproduce, issue 16 item 4): the
+// residuals beyond k robust σ of the core (σ of the residuals within ±clip), their share of all
+// samples and their median magnitude; and the share beyond a fixed distance.
+struct ResidualTail {
+  double robust_sigma_m = 0;
+  double threshold_m = 0;        // k · robust σ
+  double share = 0;              // of all samples, beyond threshold_m
+  double median_size_m = 0;      // median |r| of those (0 when none)
+  double share_beyond_fixed = 0; // beyond fixed_m
+};
+ResidualTail residual_tail(const ResidualSeries& series, double k_sigma, double clip_m, double fixed_m);
+
 }  // namespace landloc::eval

@@ -10,6 +10,7 @@
 
 #include "eval/log_replay.hpp"
 #include "io/usd_log_reader.hpp"
+#include "sim/mission.hpp"
 #include "sim/random.hpp"
 #include "sim/uwb/flight_error.hpp"
 
@@ -107,6 +108,49 @@ TEST(FlightRangeError, TheSimulatorsModelHasTheMeasuredTimeScale) {
   // Hovering still: the error holds (a bias while nothing moves).
   const double e1 = f.at(3, 4, {0, 0, 0.8}, {2, 0, 0.0});
   EXPECT_EQ(f.at(3, 4, {0, 0, 0.8}, {2, 0, 0.0}), e1);
+}
+
+// The gross errors of the real in-flight ranging (issue 16 item 4): beyond 5 robust σ of the core
+// (≈ 1.0–1.1 m for these TDoA residuals) lie 2.0 % (traj13) / 2.3 % (traj1) of the airborne samples,
+// half of them beyond 2.2 / 1.8 m, and traj13 adds 0.7 % beyond 10 m; beyond 0.5 m: 15 / 19 %
+// (data/README §7: 14.9 / 18.9 %).
+TEST(FlightRangeError, TheRealFlightsHaveAGrossErrorTail) {
+  const ResidualTail t13 = residual_tail(flight("tdoa3-flight-0425-traj13/0425-traj13"), 5.0, 1.0, 0.5);
+  const ResidualTail t1 = residual_tail(flight("tdoa2-flight-0425-traj1/0425-traj1"), 5.0, 1.0, 0.5);
+  EXPECT_NEAR(t13.robust_sigma_m, 0.204, 0.005);
+  EXPECT_NEAR(t1.robust_sigma_m, 0.225, 0.005);
+  EXPECT_NEAR(t13.share, 0.0202, 0.002);
+  EXPECT_NEAR(t1.share, 0.0225, 0.002);
+  EXPECT_NEAR(t13.median_size_m, 2.19, 0.1);
+  EXPECT_NEAR(t1.median_size_m, 1.79, 0.1);
+  EXPECT_NEAR(t13.share_beyond_fixed, 0.1496, 0.003);
+  EXPECT_NEAR(t1.share_beyond_fixed, 0.1884, 0.003);
+}
+
+// The simulated channel has no such tail yet (issue 16 item 4 is not built): the ranges an MD's
+// EKF is handed in flight, against the truth, have none beyond 5 robust σ that a gross error would
+// put there. When the channel gets its tail, this is the test to turn round.
+TEST(FlightRangeError, TheSimulatedChannelHasNoGrossErrorTailYet) {
+  sim::MissionConfig c;
+  c.system = sim::System::IdealLanding;
+  c.mission_drones = 2;
+  c.circle_duration_s = 10.0;
+  const sim::MissionResult m = sim::run_mission(c);
+  ASSERT_TRUE(m.error.empty()) << m.error;
+  ResidualSeries s;
+  for (const auto& md : m.mds) {
+    for (const auto& r : md.range_log) {
+      if (r.t_s < m.circle_from_s || r.t_s > m.circle_to_s) continue;
+      // Truth is the body point; the antenna sits 9 cm above it (a few cm on a range: the core).
+      s.samples.push_back({r.t_s, r.anchor_id, r.range_m - (r.truth_m - r.anchor_m.cast<double>()).norm(), 0.0});
+    }
+  }
+  ASSERT_GT(s.samples.size(), 500u);
+  const ResidualTail t = residual_tail(s, 5.0, 1.0, 0.5);
+  // Measured: robust σ 0.133 m, none beyond 5 σ or 0.5 m (2 251 ranges).
+  EXPECT_GT(t.robust_sigma_m, 0.05);
+  EXPECT_LT(t.share, 0.002);  // the real flights: 0.020–0.023
+  EXPECT_LT(t.share_beyond_fixed, 0.005);
 }
 
 }  // namespace
