@@ -1,0 +1,5 @@
+system: automatic-landing
+mission_drones: 2
+estimator:
+  profile: crazyflie-stock
+  anchor_drones: {profile: landloc}
