@@ -8,12 +8,6 @@
 namespace landloc::est {
 namespace {
 
-Eigen::Matrix3f skew(const Eigen::Vector3f& v) {
-  Eigen::Matrix3f m;
-  m << 0.0f, -v.z(), v.y(), v.z(), 0.0f, -v.x(), -v.y(), v.x(), 0.0f;
-  return m;
-}
-
 // Rotation by the small angle vector `theta` as a quaternion (the exponential map). Below 0.01 rad
 // (a 10 ms gyro step, an update's attitude correction) the normalised first-order quaternion
 // (1, θ/2) is the same rotation to |θ|³/12 < 1e-7 rad, and needs no sin/cos (library calls on the
@@ -28,6 +22,22 @@ Eigen::Quaternionf small_rotation(const Eigen::Vector3f& theta) {
 constexpr float kMaxPositionM = 100.0f;  // state bounds, as the Crazyflie's
 constexpr float kMaxVelocityMps = 10.0f;
 
+// The covariance bounds of one entry (Ekf::bound_covariance): a variance within [lo, hi] (a
+// non-finite one becomes hi), a covariance within ±hi (a non-finite one 0). The common case, an
+// entry already within them, is two comparisons (NaN fails both). Plain comparisons: x − x ≠ 0
+// exactly when x is infinite or NaN, and fmin/fmax are library calls on the Cortex-M4.
+[[gnu::always_inline]] inline float bounded_variance(float d, float lo, float hi) {
+  if (d >= lo && d <= hi) return d;
+  return d - d != 0.0f ? hi : (d > hi ? hi : lo);
+}
+[[gnu::always_inline]] inline float bounded_covariance(float p, float hi) {
+  if (p <= hi && p >= -hi) return p;
+  return p - p != 0.0f ? 0.0f : (p > hi ? hi : -hi);
+}
+
+// The rows of the attitude error (kDx…kDz): the attitude reset rotates them after an update.
+inline bool attitude_row(int i) { return static_cast<unsigned>(i - kDx) < 3u; }
+
 // The nav rows of F = I + A·dt, as 3 × 3 blocks (p: position, v: velocity, d: attitude error):
 //   p⁺ = p + Fpv v + Fpd d,  v⁺ = Fvv v + Fvd d − dt·b_a (axes in `ba`),  d⁺ = Fdd d.
 // Every other row of F is the identity's.
@@ -37,27 +47,48 @@ struct Transition {
   float dt;
 };
 
-// One column (stride kMaxStateDim) or one row (stride 1) of P multiplied by the nav block of F:
-// P ← F·P column by column, P ← P·Fᵀ row by row. 45 multiply-adds per column/row.
-void apply_transition(float* c, int stride, const Transition& T) {
-  float p[3], v[3], d[3];
+// One column (Stride kMaxStateDim) or one row (Stride 1) of P multiplied by the nav block of F:
+// P ← F·P column by column, P ← P·Fᵀ row by row. Written out term by term, in the order of the
+// plain 3 × 3 products (Σ_k over k = 0, 1, 2, position and velocity terms pairwise): Fdd =
+// I − [ω]×·dt has an exact 1 on its diagonal and Fvd = [Rᵀg]×·dt an exact 0, so those terms are
+// added without their product — the same sums bit for bit, 39 multiplications instead of 45.
+template <int Stride>
+void apply_transition(float* c, const Transition& T) {
+  const float p0 = c[kPx * Stride], p1 = c[kPy * Stride], p2 = c[kPz * Stride];
+  const float v0 = c[kVx * Stride], v1 = c[kVy * Stride], v2 = c[kVz * Stride];
+  const float d0 = c[kDx * Stride], d1 = c[kDy * Stride], d2 = c[kDz * Stride];
+  float out[9];
   for (int i = 0; i < 3; ++i) {
-    p[i] = c[(kPx + i) * stride];
-    v[i] = c[(kVx + i) * stride];
-    d[i] = c[(kDx + i) * stride];
+    const float(&pv)[3] = T.Fpv[i];
+    const float(&pd)[3] = T.Fpd[i];
+    float pi = i == 0 ? p0 : (i == 1 ? p1 : p2);
+    pi += pv[0] * v0 + pd[0] * d0;
+    pi += pv[1] * v1 + pd[1] * d1;
+    pi += pv[2] * v2 + pd[2] * d2;
+    out[i] = pi;
   }
+  const auto& vv = T.Fvv;
+  const auto& vd = T.Fvd;
+  const auto& dd = T.Fdd;
+  out[3] = vv[0][0] * v0;
+  out[3] += vv[0][1] * v1 + vd[0][1] * d1;
+  out[3] += vv[0][2] * v2 + vd[0][2] * d2;
+  out[4] = vv[1][0] * v0 + vd[1][0] * d0;
+  out[4] += vv[1][1] * v1;
+  out[4] += vv[1][2] * v2 + vd[1][2] * d2;
+  out[5] = vv[2][0] * v0 + vd[2][0] * d0;
+  out[5] += vv[2][1] * v1 + vd[2][1] * d1;
+  out[5] += vv[2][2] * v2;
+  out[6] = d0 + dd[0][1] * d1;
+  out[6] += dd[0][2] * d2;
+  out[7] = dd[1][0] * d0 + d1;
+  out[7] += dd[1][2] * d2;
+  out[8] = dd[2][0] * d0 + dd[2][1] * d1;
+  out[8] += d2;
   for (int i = 0; i < 3; ++i) {
-    float pi = p[i], vi = 0.0f, di = 0.0f;
-    for (int k = 0; k < 3; ++k) {
-      pi += T.Fpv[i][k] * v[k] + T.Fpd[i][k] * d[k];
-      vi += T.Fvv[i][k] * v[k] + T.Fvd[i][k] * d[k];
-      di += T.Fdd[i][k] * d[k];
-    }
-    if (T.ba[i] >= 0) vi -= T.dt * c[T.ba[i] * stride];
-    c[(kPx + i) * stride] = pi;
-    c[(kVx + i) * stride] = vi;
-    c[(kDx + i) * stride] = di;
+    if (T.ba[i] >= 0) out[3 + i] -= T.dt * c[T.ba[i] * Stride];
   }
+  for (int i = 0; i < 9; ++i) c[i * Stride] = out[i];
 }
 
 void skew(const float v[3], float (&m)[3][3]) {
@@ -117,13 +148,21 @@ void Ekf::reset(const Eigen::Vector3f& position, float yaw_rad, const Eigen::Vec
   }
 }
 
+int Ekf::row_of(int index) const {
+  if (index >= 0 && index < kStateDim) return index;
+  return extra_enabled(index) ? pos_[index - kStateDim] : -1;
+}
+
 float Ekf::covariance(int i, int j) const {
-  const auto row = [&](int s) -> int {
-    if (s >= 0 && s < kStateDim) return s;
-    return extra_enabled(s) ? pos_[s - kStateDim] : -1;
-  };
-  const int a = row(i), b = row(j);
+  const int a = row_of(i), b = row_of(j);
   return a < 0 || b < 0 ? 0.0f : P_[a][b];
+}
+
+void Ekf::set_covariance(int i, int j, float value) {
+  const int a = row_of(i), b = row_of(j);
+  if (a < 0 || b < 0) return;
+  P_[a][b] = value;
+  P_[b][a] = value;
 }
 
 StateMatrix Ekf::nav_covariance() const {
@@ -190,9 +229,16 @@ void Ekf::predict(const ImuAverage& imu, float dt_s, bool flying) {
     make_transition(R, v, w, g_body, flying ? motion_.drag_per_s : no_drag, dt_s, &T);
     for (int i = 0; i < 3; ++i) T.ba[i] = ba[i];
     // P ← F P Fᵀ in place: columns through F (nav rows only: the others are the identity's),
-    // then rows through Fᵀ.
-    for (int j = 0; j < n_; ++j) apply_transition(&P_[0][j], kMaxStateDim, T);
-    for (int i = 0; i < n_; ++i) apply_transition(&P_[i][0], 1, T);
+    // then the nav rows through Fᵀ. An extra row i needs no pass of its own: its nav entries
+    // (F P Fᵀ)[i][r] = (F P)[r][i], the column pass's result, computed from P[·][i] as the row
+    // pass would from P[i][·], the same values in the same order (P is symmetric bit for bit
+    // between steps): mirroring them gives what the row pass would, for 9·m copies instead of m
+    // passes. The extra × extra block is F's identity rows on both sides: unchanged.
+    for (int j = 0; j < n_; ++j) apply_transition<kMaxStateDim>(&P_[0][j], T);
+    for (int i = 0; i < kStateDim; ++i) apply_transition<1>(&P_[i][0], T);
+    for (int i = kStateDim; i < n_; ++i) {
+      for (int r = 0; r < kStateDim; ++r) P_[i][r] = P_[r][i];
+    }
   }
 
   // Mean propagation.
@@ -215,7 +261,9 @@ void Ekf::predict(const ImuAverage& imu, float dt_s, bool flying) {
     x_.position[i] = clamp(x_.position[i], kMaxPositionM);
     x_.velocity[i] = clamp(x_.velocity[i], kMaxVelocityMps);
   }
-  bound_covariance();
+  // bound_covariance() over what the prediction changed: the nav rows (and their mirror) and the
+  // extra states' variances; the extra × extra covariances are as the last step left them.
+  bound_covariance(kStateDim);
 }
 
 void Ekf::add_process_noise(const Eigen::Matrix3f& R, float dt_s) {
@@ -257,9 +305,24 @@ void Ekf::add_process_noise(const Eigen::Matrix3f& R, float dt_s) {
   }
 }
 
+template <bool Bound>
+[[gnu::always_inline]] inline void Ekf::joseph_row(int i, int j0, int j1, float ki, float bi, float ski, const float* b,
+                                                   const float* K, float hi) {
+  float* row = P_[i];
+  for (int j = j0; j < j1; ++j) {
+    float p = row[j] - ki * b[j] - bi * K[j] + ski * K[j];
+    if (Bound) p = bounded_covariance(p, hi);
+    row[j] = p;
+    P_[j][i] = p;
+  }
+}
+
 FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* status, uint32_t now_us, float huber_k) {
-  SourceStatus scratch;
-  SourceStatus& s = status != nullptr ? *status : scratch;
+  if (status == nullptr) {  // a record nobody reads: the scratch one is set up only then
+    SourceStatus scratch;
+    return fuse(m, gate, &scratch, now_us, huber_k);
+  }
+  SourceStatus& s = *status;
   s.fused = false;
   if (!m.valid || !(m.variance > 0.0f) || !std::isfinite(m.observation) || !std::isfinite(m.predicted)) {
     ++s.invalid_count;
@@ -281,12 +344,14 @@ FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* statu
       nz_h[nnz++] = t.h;
     }
   }
-  // b = P Hᵀ, S = H b + R.
+  // b = P Hᵀ, S = H b + R. P is symmetric bit for bit, so b is summed from P's rows (contiguous)
+  // rather than its columns: the same terms in the same order.
   float b[kMaxStateDim];
-  for (int i = 0; i < n_; ++i) {
-    float acc = 0.0f;
-    for (int k = 0; k < nnz; ++k) acc += P_[i][nz_row[k]] * nz_h[k];
-    b[i] = acc;
+  for (int i = 0; i < n_; ++i) b[i] = 0.0f;
+  for (int k = 0; k < nnz; ++k) {
+    const float* row = P_[nz_row[k]];
+    const float h = nz_h[k];
+    for (int i = 0; i < n_; ++i) b[i] += row[i] * h;
   }
   float S = m.variance;
   for (int k = 0; k < nnz; ++k) S += nz_h[k] * b[nz_row[k]];
@@ -315,17 +380,27 @@ FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* statu
   }
   for (int r = kStateDim; r < n_; ++r) extra_[slot_[r - kStateDim]] += K[r] * y;
   // Joseph form P = (I − K H) P (I − K H)ᵀ + K R Kᵀ, expanded for a scalar update (b = P Hᵀ,
-  // S = H b + R): P − K bᵀ − b Kᵀ + S K Kᵀ. Symmetric: j ≥ i only.
+  // S = H b + R): P − K bᵀ − b Kᵀ + S K Kᵀ. Symmetric: j ≥ i only. The bounds of
+  // bound_covariance() are applied here, in the same pass, to every entry the attitude reset
+  // leaves alone (it reads and writes only the attitude rows and columns); those get theirs
+  // after it.
+  const float hi = noise_.max_variance, lo = noise_.min_variance;
   for (int i = 0; i < n_; ++i) {
     const float ki = K[i], bi = b[i], ski = S * ki;
-    for (int j = i; j < n_; ++j) {
-      const float p = P_[i][j] - ki * b[j] - bi * K[j] + ski * K[j];
-      P_[i][j] = p;
-      P_[j][i] = p;
+    const float d = P_[i][i] - ki * bi - bi * ki + ski * ki;
+    if (attitude_row(i)) {
+      P_[i][i] = d;
+      joseph_row<false>(i, i + 1, n_, ki, bi, ski, b, K, hi);
+    } else {
+      P_[i][i] = bounded_variance(d, lo, hi);
+      if (i < kDx) {  // a position or velocity row: the attitude columns are left to the reset
+        joseph_row<true>(i, i + 1, kDx, ki, bi, ski, b, K, hi);
+        joseph_row<false>(i, kDx, kDz + 1, ki, bi, ski, b, K, hi);
+      }
+      joseph_row<true>(i, i < kStateDim ? kStateDim : i + 1, n_, ki, bi, ski, b, K, hi);
     }
   }
-  reset_attitude_error();
-  bound_covariance();
+  if (!reset_attitude_error()) bound_attitude_rows();
   s.fused = true;
   ++s.fused_count;
   s.last_fused_us = now_us;
@@ -339,49 +414,85 @@ void Ekf::inflate_position(float std_m) {
   }
 }
 
-void Ekf::reset_attitude_error() {
+bool Ekf::reset_attitude_error() {
   const Eigen::Vector3f d = x_.attitude_error;
-  if (d.squaredNorm() < 1e-20f) return;
+  if (d.squaredNorm() < 1e-20f) return false;
   // Move the error into the reference quaternion; rotate the covariance with it
   // (G = I − [δ/2]× on the attitude block, Mueller et al. 2016): P ← G P Gᵀ, i.e. the three
   // attitude rows through G, then the three attitude columns (P stays symmetric: mirror them).
+  // G's diagonal is exactly 1: its terms are added without their product (the same sums, bit for
+  // bit, as the full 3 × 3 product). Outside the attitude block the rows are final after the row
+  // step: bound_covariance()'s bounds are applied there and then, the block's after Gᵀ.
   x_.attitude = (x_.attitude * small_rotation(d)).normalized();
-  const Eigen::Matrix3f G = Eigen::Matrix3f::Identity() - 0.5f * skew(d);
+  const float h0 = 0.5f * d.x(), h1 = 0.5f * d.y(), h2 = 0.5f * d.z();
+  // G = [1, h2, −h1; −h2, 1, h0; h1, −h0, 1].
+  const float g01 = h2, g02 = -h1, g10 = -h2, g12 = h0, g20 = h1, g21 = -h0;
+  const float hi = noise_.max_variance;
   for (int j = 0; j < n_; ++j) {
     const float a0 = P_[kDx][j], a1 = P_[kDy][j], a2 = P_[kDz][j];
-    for (int i = 0; i < 3; ++i) P_[kDx + i][j] = G(i, 0) * a0 + G(i, 1) * a1 + G(i, 2) * a2;
-  }
-  // Columns: (G P) Gᵀ; for rows outside the attitude block it is the transpose of the row step.
-  for (int i = 0; i < n_; ++i) {
-    if (i >= kDx && i <= kDz) continue;
-    for (int k = 0; k < 3; ++k) P_[i][kDx + k] = P_[kDx + k][i];
+    float r0 = a0 + g01 * a1 + g02 * a2;
+    float r1 = g10 * a0 + a1 + g12 * a2;
+    float r2 = g20 * a0 + g21 * a1 + a2;
+    if (attitude_row(j)) {
+      P_[kDx][j] = r0;
+      P_[kDy][j] = r1;
+      P_[kDz][j] = r2;
+      continue;
+    }
+    r0 = bounded_covariance(r0, hi);
+    r1 = bounded_covariance(r1, hi);
+    r2 = bounded_covariance(r2, hi);
+    // Columns: (G P) Gᵀ; for rows outside the attitude block it is the transpose of the row step.
+    P_[kDx][j] = P_[j][kDx] = r0;
+    P_[kDy][j] = P_[j][kDy] = r1;
+    P_[kDz][j] = P_[j][kDz] = r2;
   }
   float blk[3][3];
   for (int i = 0; i < 3; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      blk[i][k] = P_[kDx + i][kDx] * G(k, 0) + P_[kDx + i][kDy] * G(k, 1) + P_[kDx + i][kDz] * G(k, 2);
+    const float a0 = P_[kDx + i][kDx], a1 = P_[kDx + i][kDy], a2 = P_[kDx + i][kDz];
+    blk[i][0] = a0 + a1 * g01 + a2 * g02;
+    blk[i][1] = a0 * g10 + a1 + a2 * g12;
+    blk[i][2] = a0 * g20 + a1 * g21 + a2;
+  }
+  const float lo = noise_.min_variance;
+  for (int i = 0; i < 3; ++i) {
+    P_[kDx + i][kDx + i] = bounded_variance(blk[i][i], lo, hi);
+    for (int k = i + 1; k < 3; ++k) {  // G P Gᵀ is symmetric only to rounding here: as bound_covariance()
+      P_[kDx + i][kDx + k] = P_[kDx + k][kDx + i] = bounded_covariance(0.5f * (blk[i][k] + blk[k][i]), hi);
     }
   }
-  for (int i = 0; i < 3; ++i) {
-    for (int k = 0; k < 3; ++k) P_[kDx + i][kDx + k] = blk[i][k];
-  }
   x_.attitude_error.setZero();
+  return true;
 }
 
-void Ekf::bound_covariance() {
+void Ekf::bound_covariance(int rows) {
   // Symmetric, finite, variances within [min, max], covariances within ±max (a non-finite
-  // variance becomes max, a non-finite covariance 0). Plain comparisons: x − x ≠ 0 exactly when x
-  // is infinite or NaN, and fmin/fmax are library calls on the Cortex-M4.
+  // variance becomes max, a non-finite covariance 0), over rows 0…rows−1 and their mirror
+  // columns, and every variance.
   const float hi = noise_.max_variance, lo = noise_.min_variance;
-  for (int i = 0; i < n_; ++i) {
-    float d = P_[i][i];
-    d = d - d != 0.0f ? hi : (d > hi ? hi : (d < lo ? lo : d));
-    P_[i][i] = d;
+  for (int i = 0; i < rows; ++i) {
+    P_[i][i] = bounded_variance(P_[i][i], lo, hi);
     for (int j = i + 1; j < n_; ++j) {
-      float p = 0.5f * (P_[i][j] + P_[j][i]);
-      p = p - p != 0.0f ? 0.0f : (p > hi ? hi : (p < -hi ? -hi : p));
+      const float p = bounded_covariance(0.5f * (P_[i][j] + P_[j][i]), hi);
       P_[i][j] = p;
       P_[j][i] = p;
+    }
+  }
+  for (int i = rows; i < n_; ++i) P_[i][i] = bounded_variance(P_[i][i], lo, hi);
+}
+
+void Ekf::bound_attitude_rows() {
+  // bound_covariance() on the attitude rows and columns (the others are bounded already); outside
+  // the attitude block they are symmetric bit for bit (the update writes both halves).
+  const float hi = noise_.max_variance, lo = noise_.min_variance;
+  for (int i = kDx; i <= kDz; ++i) {
+    P_[i][i] = bounded_variance(P_[i][i], lo, hi);
+    for (int j = 0; j < n_; ++j) {
+      if (attitude_row(j)) {
+        if (j > i) P_[i][j] = P_[j][i] = bounded_covariance(0.5f * (P_[i][j] + P_[j][i]), hi);
+        continue;
+      }
+      P_[i][j] = P_[j][i] = bounded_covariance(P_[i][j], hi);
     }
   }
 }

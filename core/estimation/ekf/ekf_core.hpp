@@ -100,6 +100,9 @@ class Ekf {
   void inflate_position(float std_m);
   // For tests and offline tools: overwrite the state (the covariance stays).
   void set_state(const NavState& x) { x_ = x; }
+  // For tests and offline tools: overwrite the covariance of states i and j, both halves (P stays
+  // symmetric bit for bit, which the steps rely on); nothing for a state that is off.
+  void set_covariance(int i, int j, float value);
 
   // Extra state `index` (kBax…kMaxStateDim−1): switch it on with a prior and a random walk (σ per
   // √s), uncorrelated with the rest. Again on an active state: its value and variance restart.
@@ -112,9 +115,19 @@ class Ekf {
   bool any_extra_enabled() const { return n_ > kStateDim; }
 
  private:
+  int row_of(int index) const;  // state index → row in P, −1 when off
   void add_process_noise(const Eigen::Matrix3f& R, float dt_s);
-  void reset_attitude_error();
-  void bound_covariance();
+  // Moves the attitude error into the quaternion and rotates P with it, bounding the attitude
+  // rows as bound_covariance() does; false (nothing done) when there is no error to move.
+  bool reset_attitude_error();
+  // Columns j0…j1−1 of row i (and their mirror) of the scalar update's Joseph step; Bound: with
+  // bound_covariance()'s bounds.
+  template <bool Bound>
+  void joseph_row(int i, int j0, int j1, float ki, float bi, float ski, const float* b, const float* K, float hi);
+  // Symmetric, finite and within the EkfNoise bounds: rows 0…rows−1 and their columns, and every
+  // variance (rows = n: all of P).
+  void bound_covariance(int rows);
+  void bound_attitude_rows();  // the same on the attitude rows and columns only
 
   EkfNoise noise_;
   MotionModel motion_;
