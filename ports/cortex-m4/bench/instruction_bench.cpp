@@ -108,6 +108,8 @@ struct EkfCase {
 
 // The same predict and range update with every optional bias state switched on (the same filter
 // with 9 + 3 accelerometer + 8 range-bias states): what BiasStateConfig costs when it is used.
+// ekf_bias_predict_<m> / ekf_bias_update_range_<m>: with m = 0, 1, 4, 8 range-bias states on
+// (anchor 3, the one ranged, first): the cost grows with the states that are on.
 struct EkfBiasCase {
   landloc::est::Ekf ekf;
   landloc::est::ImuAverage imu;
@@ -435,6 +437,29 @@ int landloc_run_checks(Report& r) {
     x.fused += x.ekf.fuse(a, 16.0f, &x.status, 0) == FuseResult::Fused;
   }, &b);
   r.check(b.fused == 1, "the bias-state range update was fused");
+  static const struct {
+    const char* predict_key;
+    const char* update_key;
+    int states;
+  } bias_cases[] = {{"ekf_bias_predict_0", "ekf_bias_update_range_0", 0},
+                    {"ekf_bias_predict_1", "ekf_bias_update_range_1", 1},
+                    {"ekf_bias_predict_4", "ekf_bias_update_range_4", 4},
+                    {"ekf_bias_predict_8", "ekf_bias_update_range_8", 8}};
+  for (const auto& k : bias_cases) {
+    b.ekf.reset(Eigen::Vector3f(0.5f, 0.2f, 0.8f), 0.1f, Eigen::Vector3f(0.1f, 0.1f, 0.1f));
+    for (int i = 0; i < k.states; ++i) b.ekf.enable_extra(kRangeBias0 + (3 + i) % kMaxBiasAnchors, -0.26f, 0.1f, 0.001f);
+    b.fused = 0;
+    measure(r, k.predict_key, [](void* c) {
+      EkfBiasCase& x = as<EkfBiasCase>(c);
+      x.ekf.predict(x.imu, 0.01f);
+    }, &b);
+    measure(r, k.update_key, [](void* c) {
+      EkfBiasCase& x = as<EkfBiasCase>(c);
+      const ScalarMeasurement a = with_range_bias(range_model(x.ekf.state(), x.range), x.ekf, x.range.anchor_id, -1);
+      x.fused += x.ekf.fuse(a, 16.0f, &x.status, 0) == FuseResult::Fused;
+    }, &b);
+    r.check(b.fused == 1 && b.ekf.dimension() == kStateDim + k.states, k.update_key);
+  }
 
   static MdsCase m;
   const struct {
