@@ -23,6 +23,9 @@ if(LANDLOC_EIGEN_INCLUDE_DIR)
   target_include_directories(landloc_core_m4 SYSTEM PUBLIC ${LANDLOC_EIGEN_INCLUDE_DIR})
 endif()
 target_compile_options(landloc_core_m4 PRIVATE -Wall -Wextra -Werror -Wdouble-promotion)
+# Every function's stack frame, next to its object (*.su): check_stack_frames.sh (ctest
+# mcu_filter_stack_frames) holds the filter's to 512 B.
+target_compile_options(landloc_core_m4 PRIVATE -fstack-usage)
 # Firmware build: no asserts (newlib's __assert_func pulls in abort, stdio and the syscalls),
 # no Eigen heap and no SIMD (the M4 has none).
 target_compile_definitions(landloc_core_m4 PUBLIC NDEBUG EIGEN_NO_DEBUG EIGEN_NO_MALLOC EIGEN_DONT_VECTORIZE)

@@ -50,3 +50,9 @@ function(landloc_mcu_program name)
                        FIXTURES_REQUIRED landloc_mcu_images)
 endfunction()
 include(${LANDLOC_MCU_DIR}/programs.cmake)
+
+# No function of the filter (core/estimation/ekf) with a stack frame over 512 B on the Cortex-M4
+# (-fstack-usage of the cross build above).
+add_test(NAME mcu_filter_stack_frames COMMAND ${LANDLOC_MCU_DIR}/check_stack_frames.sh ${LANDLOC_MCU_IMAGE_DIR} 512)
+set_tests_properties(mcu_filter_stack_frames PROPERTIES LABELS mcu SKIP_RETURN_CODE 77 TIMEOUT 60
+                     FIXTURES_REQUIRED landloc_mcu_images)

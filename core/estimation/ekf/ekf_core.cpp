@@ -52,8 +52,9 @@ struct Transition {
 // plain 3 × 3 products (Σ_k over k = 0, 1, 2, position and velocity terms pairwise): Fdd =
 // I − [ω]×·dt has an exact 1 on its diagonal and Fvd = [Rᵀg]×·dt an exact 0, so those terms are
 // added without their product — the same sums bit for bit, 39 multiplications instead of 45.
+// Out of line: inlined, its two copies would double predict()'s stack frame.
 template <int Stride>
-void apply_transition(float* c, const Transition& T) {
+__attribute__((noinline)) void apply_transition(float* c, const Transition& T) {
   const float p0 = c[kPx * Stride], p1 = c[kPy * Stride], p2 = c[kPz * Stride];
   const float v0 = c[kVx * Stride], v1 = c[kVy * Stride], v2 = c[kVz * Stride];
   const float d0 = c[kDx * Stride], d1 = c[kDy * Stride], d2 = c[kDz * Stride];
@@ -318,11 +319,12 @@ template <bool Bound>
 }
 
 FuseResult Ekf::fuse(const ScalarMeasurement& m, float gate, SourceStatus* status, uint32_t now_us, float huber_k) {
-  if (status == nullptr) {  // a record nobody reads: the scratch one is set up only then
-    SourceStatus scratch;
-    return fuse(m, gate, &scratch, now_us, huber_k);
-  }
-  SourceStatus& s = *status;
+  if (status != nullptr) return fuse_recorded(m, gate, *status, now_us, huber_k);
+  SourceStatus scratch;  // a record nobody reads: set up only then
+  return fuse_recorded(m, gate, scratch, now_us, huber_k);
+}
+
+FuseResult Ekf::fuse_recorded(const ScalarMeasurement& m, float gate, SourceStatus& s, uint32_t now_us, float huber_k) {
   s.fused = false;
   if (!m.valid || !(m.variance > 0.0f) || !std::isfinite(m.observation) || !std::isfinite(m.predicted)) {
     ++s.invalid_count;

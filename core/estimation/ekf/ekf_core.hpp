@@ -116,6 +116,7 @@ class Ekf {
 
  private:
   int row_of(int index) const;  // state index → row in P, −1 when off
+  FuseResult fuse_recorded(const ScalarMeasurement& m, float gate, SourceStatus& s, uint32_t now_us, float huber_k);
   void add_process_noise(const Eigen::Matrix3f& R, float dt_s);
   // Moves the attitude error into the quaternion and rotates P with it, bounding the attitude
   // rows as bound_covariance() does; false (nothing done) when there is no error to move.
