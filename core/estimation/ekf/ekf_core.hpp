@@ -9,6 +9,10 @@
 // filter costs. The covariance steps exploit what is known of their matrices: F differs from I
 // in 3 × 3 blocks of the nine nav rows, H has a few non-zeros, P is symmetric (only j ≥ i is
 // computed). No step keeps a matrix on the stack (the Crazyflie's estimator task has 2.4 kB).
+// Between steps P is symmetric bit for bit (both halves get one value) and within the EkfNoise
+// bounds: so P Hᵀ can be read from P's rows, predict can mirror its extra rows instead of passing
+// them through F, and bound only what it changed — the same results, bit for bit, as the full
+// passes (tests/core/estimation/ekf_arithmetic_property_test.cpp).
 #pragma once
 
 #include "core/estimation/ekf/ekf_state.hpp"
