@@ -77,7 +77,7 @@ void Attacker::on_arrival_end(const std::shared_ptr<const Arrival>& arrival) {
   const bool beacon = config_.beacons && type == swarm::kBeaconFrameType;
   if (beacon) hear_beacon(*arrival);
   const bool broadcast_trusted =
-      config_.broadcast && (type == swarm::kBroadcastResponseType || type == swarm::kBroadcastFinalType);
+      config_.broadcast && (type == swarm::kBroadcastResponseType || type == swarm::kBroadcastPollType);
   if (config_.broadcast && (type == swarm::kBroadcastPollType || type == swarm::kBroadcastResponseType)) {
     hear_broadcast(*arrival, type);
   }
@@ -241,32 +241,13 @@ void Attacker::hear_broadcast(const Arrival& arrival, uint8_t type) {
     const int j = static_cast<int>(t.bytes[2]) - config_.first_md_id;
     const uint8_t ad = t.bytes[1];
     if (j < 0 || j >= static_cast<int>(rounds_.size()) || ad >= 16) return;
-    HeardRound& r = rounds_[j];
-    r.current |= 1u << ad;
-    // The payload is in the clear: strip a trailer (it knows the format) and read position and range.
-    uint8_t plain[uwb::kMaxFrameLength] = {};
-    size_t n = t.frame_length;
-    for (size_t i = 0; i < n; ++i) plain[i] = t.bytes[i];
-    if (plain[3] & uwb::kAuthFlag) {
-      if (n < uwb::kMinFrameLength + uwb::kAuthTrailerLength) return;
-      plain[3] = static_cast<uint8_t>(plain[3] & ~uwb::kAuthFlag);
-      n -= uwb::kAuthTrailerLength;
-    }
-    swarm::BroadcastResponse resp;
-    if (swarm::decode_broadcast_response(plain, n, nullptr, nullptr, &resp) != swarm::BroadcastDecodeStatus::Ok ||
-        resp.last_range_mm == swarm::kNoRangeMm) {
-      return;
-    }
-    float p[3];
-    swarm::position_from_mm(resp.position_mm, p);
-    r.ad_position[ad] = Eigen::Vector3d(p[0], p[1], p[2]);
-    r.range_m[ad] = resp.last_range_mm * 1e-3;
-    r.ranged |= 1u << ad;
+    rounds_[j].current |= 1u << ad;
     return;
   }
-  uint8_t src = 0;
-  swarm::BroadcastPoll poll;
-  if (swarm::decode_broadcast_poll(t.bytes.data(), t.frame_length, &src, &poll) != swarm::BroadcastDecodeStatus::Ok) return;
+  // A poll, sealed or not (its header and sequence number are in the clear).
+  if (t.frame_length < uwb::kMinFrameLength + swarm::kBroadcastPollPayload) return;
+  const uint8_t src = t.bytes[1];
+  const uint8_t seq = t.bytes[4];
   const int j = static_cast<int>(src) - config_.first_md_id;
   if (j < 0 || j >= static_cast<int>(rounds_.size())) return;
   HeardRound& r = rounds_[j];
@@ -275,18 +256,39 @@ void Attacker::hear_broadcast(const Arrival& arrival, uint8_t type) {
   r.previous = r.current;
   r.current = 0;
   r.had_previous = true;
-  if (!response_forgery_due_ || !had) return;
-  // A slot whose AD was silent in this MD's last round: free air at the MD.
+  // How many of this MD's rounds each AD has been silent in. A slot the attacker squatted tells
+  // nothing (it cannot hear under its own frame): its count stays.
   const uint8_t anchors = config_.anchors == 0 ? 1 : config_.anchors;
-  uint8_t free_ids[32];
-  int count = 0;
-  for (uint8_t id = 0; id < anchors && id < 32; ++id) {
-    if ((heard_before & (1u << id)) == 0) free_ids[count++] = id;
+  const bool squatted = r.forged_previous;
+  for (uint8_t id = 0; id < anchors && id < 16; ++id) {
+    if (squatted && id == r.forged_ad) continue;
+    r.silent_rounds[id] = (heard_before & (1u << id)) ? 0 : static_cast<uint8_t>(r.silent_rounds[id] < 255 ? r.silent_rounds[id] + 1 : 255);
   }
-  // No free slot, or nothing heard (the MD's first round). Once due, the forgery stays due: the
-  // attacker squats the free slot in every round of every MD (its air is free, it costs nothing).
-  if (count == 0 || count == anchors) return;
-  const uint8_t ad = free_ids[rng_.next_u64() % static_cast<uint64_t>(count)];
+  r.forged_previous = false;
+  if (!squatted) r.chain_valid = false;  // its next forgery in this MD's round starts a new chain
+  if (!response_forgery_due_ || !had) return;
+  // A slot silent in 3 rounds is free air at the MD (a failed or absent AD). After 3 rounds in
+  // it the attacker listens one, so a live AD it took for dead (frames it lost) is seen again.
+  if (r.squat_run >= 3) {
+    r.squat_run = 0;
+    return;
+  }
+  uint8_t free_ids[16];
+  int count = 0;
+  for (uint8_t id = 0; id < anchors && id < 16; ++id) {
+    if (r.silent_rounds[id] >= 3) free_ids[count++] = id;
+  }
+  // No free slot, or nothing heard. Once due, the forgery stays due: the attacker squats the
+  // free slot in every round of every MD (its air is free, it costs nothing).
+  if (count == 0 || count == anchors) {
+    r.squat_run = 0;
+    return;
+  }
+  uint8_t ad = free_ids[rng_.next_u64() % static_cast<uint64_t>(count)];
+  for (int k = 0; k < count; ++k) {
+    if (squatted && free_ids[k] == r.forged_ad) ad = r.forged_ad;  // the chain goes on in the same slot
+  }
+  ++r.squat_run;
   // That AD's slot, timed as if it stood at the attacker's antenna (broadcast_schedule.hpp; the
   // sealed schedule when the swarm authenticates, which the attacker sees from the flags).
   swarm::BroadcastSchedule s;
@@ -294,50 +296,43 @@ void Attacker::hear_broadcast(const Arrival& arrival, uint8_t type) {
   if (config_.authenticated) s = swarm::sealed_broadcast_schedule(s);
   const uint32_t length = static_cast<uint32_t>(uwb::kHeaderLength + swarm::kBroadcastResponsePayload +
                                                 (config_.authenticated ? uwb::kAuthTrailerLength : 0) + uwb::kFcsLength);
-  const SimTime start = arrival.rmarker + from_microseconds(s.response_offset_us(ad)) - frame_timing(config_.phy, length).preamble_and_sfd;
-  const uint8_t md = src, seq = poll.seq;
-  queue_.schedule_at(start, [this, md, ad, seq] { send_forged_response(md, ad, seq); });
+  const SimTime rmarker = arrival.rmarker + from_microseconds(s.response_offset_us(ad));
+  const SimTime start = rmarker - frame_timing(config_.phy, length).preamble_and_sfd;
+  const uint8_t md = src;
+  const SimTime poll_at = arrival.rmarker;
+  queue_.schedule_at(start, [this, md, ad, seq, poll_at, rmarker] { send_forged_response(md, ad, seq, poll_at, rmarker); });
 }
 
-// Gauss–Newton on the ranges heard (≥ 3 ADs), from above the arena's centre.
-bool Attacker::trilaterate(const HeardRound& r, Eigen::Vector3d* out) const {
-  Eigen::Vector3d x(0.0, 0.0, 0.8);
-  int used = 0;
-  for (int it = 0; it < 10; ++it) {
-    Eigen::Matrix3d h = Eigen::Matrix3d::Identity() * 1e-6;
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    used = 0;
-    for (int id = 0; id < 16; ++id) {
-      if (((r.ranged & r.previous) & (1u << id)) == 0) continue;  // heard in the last round: fresh
-      const Eigen::Vector3d d = x - r.ad_position[id];
-      const double n = d.norm();
-      if (n < 1e-6) continue;
-      const Eigen::Vector3d jac = d / n;
-      h += jac * jac.transpose();
-      g += jac * (r.range_m[id] - n);
-      ++used;
-    }
-    if (used < 3) return false;
-    x += h.ldlt().solve(g);
-  }
-  if (!x.allFinite()) return false;
-  *out = x;
-  return true;
-}
-
-void Attacker::send_forged_response(uint8_t md, uint8_t ad, uint8_t seq) {
+// It answers as a responder would from its own antenna (its reply and poll-to-poll intervals are
+// measured there), announcing the false point, and shifts both intervals so that the range the
+// MD computes is the one an AD at the false point would give at the arena's centre: plausible for
+// the EKF's gate near the centre, wrong everywhere (the genuine responses carry no range any more,
+// so there is nothing in the clear to locate the MD by).
+void Attacker::send_forged_response(uint8_t md, uint8_t ad, uint8_t seq, SimTime poll_at, SimTime rmarker) {
+  const int j = static_cast<int>(md) - config_.first_md_id;
+  if (j < 0 || j >= static_cast<int>(rounds_.size())) return;
+  HeardRound& hr = rounds_[j];
   swarm::BroadcastResponse r;
   r.seq = seq;
-  const Eigen::Vector3d fake(3.5, -3.0, 0.0);  // one false point: consistent ranges to it
+  const Eigen::Vector3d fake(3.5, -3.0, 0.0);
   for (int k = 0; k < 3; ++k) r.position_mm[k] = static_cast<int16_t>(std::lround(fake[k] * 1000.0));
-  // The MD takes a returned range only for its previous round (seq − 1).
-  r.last_seq = static_cast<uint8_t>(seq - 1);
-  const int j = static_cast<int>(md) - config_.first_md_id;
-  Eigen::Vector3d p_md(0.0, 0.0, 0.8);  // without ranges to trilaterate, the arena's centre
-  if (j >= 0 && j < static_cast<int>(rounds_.size())) trilaterate(rounds_[j], &p_md);
-  // The range from a point 1 m off the MD (not a constant offset, which the EKF's per-anchor
-  // range bias would take up): as the MD flies, the false geometry pulls its estimate that way.
-  r.last_range_mm = static_cast<uint16_t>(std::lround((fake - (p_md + Eigen::Vector3d(0.7, 0.7, 0.0))).norm() * 1000.0));
+  if (hr.chain_valid && hr.forged_ad == ad) {
+    const Eigen::Vector3d centre(0.0, 0.0, 0.8);
+    const double shift_s = ((fake - centre).norm() - (config_.position - centre).norm()) / uwb::kSpeedOfLightAirMps;
+    const double db_s = to_seconds(hr.forged_rmarker - hr.poll_at) - 2.0 * shift_s;
+    const double rb_s = to_seconds(poll_at - hr.forged_rmarker) + 2.0 * shift_s;
+    if (db_s > 0.0 && rb_s > 0.0) {
+      r.last_seq = hr.forged_seq;
+      r.last_db = static_cast<uint32_t>(std::llround(db_s * uwb::kTickRateHz));
+      r.last_rb = static_cast<uint64_t>(std::llround(rb_s * uwb::kTickRateHz));
+    }
+  }
+  hr.forged_previous = true;
+  hr.chain_valid = true;
+  hr.forged_ad = ad;
+  hr.forged_seq = seq;
+  hr.poll_at = poll_at;
+  hr.forged_rmarker = rmarker;
   uint8_t bytes[uwb::kMaxFrameLength];
   size_t n = swarm::encode_broadcast_response(r, ad, md, bytes, sizeof bytes);
   if (n > 0 && config_.authenticated) n = wrong_key_.seal_encoded(bytes, n, sizeof bytes);

@@ -16,16 +16,15 @@
 // every listener's receiver is still on), its timestamps chosen so that the TDoA an MD forms is the one
 // an AD standing at the false point would give at the arena's centre: plausible enough for the
 // EKF's gate, and it re-times the ADs above B when B is below them (beacon_anchor.hpp).
-// In `ranging: {mode: broadcast-twr}` (`broadcast`) it records the ADs' responses and the MDs'
-// finals (the mode's trusted frames) and forges responses in place of coordinate polls: on an MD's
-// poll it answers under the id of a real AD whose response it did not hear in that MD's previous
-// round (a failed or absent AD leaves its slot free; a slot in use would only collide), in that
-// AD's slot, announcing a point 3–4 m off, for the MD's previous round, so the MD fuses it
-// (broadcast_initiator.cpp). The range it returns is made to pass the EKF's gate: the genuine
-// responses carry, in the clear (sealed frames are authenticated, not encrypted), each AD's
-// position and its range to that MD, so it trilaterates the MD and returns the distance from
-// there to its false point, 1 m short (a pull toward that point); once a forgery is due it squats the
-// free slot in every round of every MD.
+// In `ranging: {mode: broadcast-twr}` (`broadcast`) it records the MDs' polls and the ADs'
+// responses (the mode's trusted frames) and forges responses in place of coordinate polls: on an
+// MD's poll it answers under the id of a real AD whose response it did not hear in that MD's
+// previous round (a failed or absent AD leaves its slot free; a slot in use would only collide),
+// in that AD's slot, announcing a point 3–4 m off; its next forged response to that MD carries the
+// intervals (Db, Rb) of that round, so the MD ranges to the false anchor (broadcast_initiator.cpp).
+// The intervals are its own, measured at its antenna, shifted so that the range is the one an AD at
+// the false point would give at the arena's centre (send_forged_response); once a forgery is due it
+// squats the free slot in every round of every MD.
 // A replay of a frame that a receiver never got (lost, collided) before the sender's next frame
 // reached it carries a fresh counter and is accepted: its content is genuine, only late. A
 // counter cannot tell late from fresh without a shared time; see README "Security".
@@ -109,7 +108,7 @@ class Attacker final : public AirReceiver {
   void send_forged_beacon(uint8_t heard_id);
   size_t finish_forgery(const uwb::Frame& frame, uint8_t* out);
   void hear_broadcast(const Arrival& arrival, uint8_t type);
-  void send_forged_response(uint8_t md, uint8_t ad, uint8_t seq);
+  void send_forged_response(uint8_t md, uint8_t ad, uint8_t seq, SimTime poll_at, SimTime rmarker);
 
   EventQueue& queue_;
   Medium& medium_;
@@ -147,12 +146,15 @@ class Attacker final : public AirReceiver {
   struct HeardRound {
     uint32_t current = 0, previous = 0;
     bool had_previous = false;
-    // The latest position and returned range of each AD (index = AD id < 16) to this MD.
-    std::array<Eigen::Vector3d, 16> ad_position{};
-    std::array<double, 16> range_m{};
-    uint32_t ranged = 0;  // bit id: range_m[id] is set
+    // Its forged response in this MD's last round (AD id, the MD's seq, the poll's arrival and the
+    // response's RMARKER at its antenna): what its next forged response closes.
+    bool forged_previous = false;  // it squatted a slot in this MD's last round
+    bool chain_valid = false;      // forged_* describe a squatted round (the last one, or earlier)
+    uint8_t forged_ad = 0, forged_seq = 0;
+    std::array<uint8_t, 16> silent_rounds{};
+    uint8_t squat_run = 0;
+    SimTime poll_at = 0, forged_rmarker = 0;
   };
-  bool trilaterate(const HeardRound& r, Eigen::Vector3d* out) const;
   std::array<HeardRound, 32> rounds_{};
   bool response_forgery_due_ = false;
   AttackerCounters counters_{};

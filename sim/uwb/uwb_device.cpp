@@ -46,7 +46,7 @@ void UwbDevice::handle(const uwb::RadioEvent& event) {
     const uint32_t passed = auth_ ? auth_->counters().accepted - accepted : 0;
     tally_.attacker_taken += taken;
     const uint8_t type = event.data != nullptr && event.frame_length > 3 ? static_cast<uint8_t>(event.data[3] & ~uwb::kAuthFlag) : 0xFF;
-    const bool trusted = type == swarm::kBeaconFrameType || type == swarm::kBroadcastResponseType || type == swarm::kBroadcastFinalType ||
+    const bool trusted = type == swarm::kBeaconFrameType || type == swarm::kBroadcastResponseType || type == swarm::kBroadcastPollType ||
                          (uwb::is_known_frame_type(type) && uwb::is_trusted_frame_type(static_cast<uwb::FrameType>(type)));
     if (!replay && trusted) tally_.forgeries_taken += taken;
     if (!replay && !trusted) tally_.untrusted_forgeries_taken += taken;

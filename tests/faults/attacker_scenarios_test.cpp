@@ -175,9 +175,9 @@ TEST(Attacker, WithoutSecurityForgedBeaconsMoveTheMds) {
   EXPECT_GT(attacked, 1.5 * twin) << "attacked " << attacked << " m vs twin " << twin << " m";
 }
 
-// Broadcast DS-TWR (`ranging: {mode: broadcast-twr}`): responses and finals are sealed and
+// Broadcast DS-TWR (`ranging: {mode: broadcast-twr}`): polls and responses are sealed and
 // verified; the attacker replays them and squats the slot of a dead AD (AD3) with forged responses
-// under its id (a false position, a range trilaterated to pass the EKF's gate).
+// under its id (a false position, intervals giving a range plausible at the arena's centre).
 TEST(Attacker, SecuredBroadcastTwrActsOnNoForgedOrReplayedFrame) {
   const Flown f = fly("attacker_broadcast_secured");
   ASSERT_TRUE(f.attacked.error.empty()) << f.attacked.error;
@@ -187,8 +187,10 @@ TEST(Attacker, SecuredBroadcastTwrActsOnNoForgedOrReplayedFrame) {
   EXPECT_GT(f.attacked.sim_seconds, kClockWrapS);
   EXPECT_GT(s.attacker.sent[static_cast<int>(AttackKind::Replay)], 500u);
   EXPECT_GT(s.attacker.sent[static_cast<int>(AttackKind::ForgeCoordinates)], 1000u);
-  EXPECT_EQ(s.forgeries_taken, 0u) << "a role used a forged response or final";
-  EXPECT_EQ(s.attacker_taken, 0u);
+  EXPECT_EQ(s.forgeries_taken, 0u) << "a role used a forged poll or response";
+  // What was taken is only the one accepted kind of replay (README "Security"): the first copy of a
+  // genuine poll an AD never got, answered late (a round the MD is not collecting, its ranges lost).
+  EXPECT_LE(s.attacker_taken, s.replays_accepted);
   EXPECT_EQ(s.attacker_accepted, 0u);
   EXPECT_EQ(forged_ranges(f.attacked), 0);
   EXPECT_EQ(s.false_rejections, 0u);

@@ -118,9 +118,9 @@ TEST(RangingMode, BroadcastTwrMissionLocalizesAtAQuarterKilohertzPerMd) {
   const double span = r.sim_seconds - r.serving_from_s;
   for (const auto& md : r.mds) {
     EXPECT_EQ(md.tdoas, 0u);
-    // 8 MDs × 2.07-ms rounds: 241 ranges/s when nothing is lost; the default channel's 1 % loss
-    // per frame (a range needs five) and the first listening cycle leave ≈ 225 (issue target 240).
-    EXPECT_GT(md.ranges / span, 210.0);
+    // 8 MDs × 1.71-ms chained rounds: 292 ranges/s when nothing is lost; the default channel's 1 %
+    // loss per frame (a range needs four) and the first listening cycle leave ≈ 275 (issue target 240).
+    EXPECT_GT(md.ranges / span, 250.0);
     EXPECT_LT(md.uwb_power_w, 0.15);  // receivers on only while a frame is due
   }
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Broadcast DS-TWR on the simulated air (core/swarm/broadcast_twr/ on sim/uwb/): MDs poll all
-// ADs at once; ranges at the true distance with ±20 ppm clocks and across the 40-bit wrap; the
-// rate of one round per MD and cycle; a missing response costs that AD's range only.
+// ADs at once, each MD's next poll closing its previous round; ranges at the true distance with
+// ±20 ppm clocks and across the 40-bit wrap; the rate of one round per MD and cycle; a missing
+// response costs that AD's range only; with security the sealed schedule gives the same ranges.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,10 +30,14 @@ constexpr uint8_t kFirstMd = 10;
 
 struct Net {
   // `wrap_soon`: every clock starts 0.3 s before the 40-bit counter wraps (17.2 s period).
-  Net(const ChannelParams& channel, int mds, bool wrap_soon = false, uint64_t seed = 1) : bed(channel, seed) {
+  // `sealed`: every device authenticates (the sealed schedule, sealed polls and responses).
+  Net(const ChannelParams& channel, int mds, bool wrap_soon = false, uint64_t seed = 1, bool sealed = false) : bed(channel, seed) {
     swarm::BroadcastSchedule s;
     s.anchors = 4;
     s.mission_drones = static_cast<uint8_t>(mds);
+    if (sealed) s = swarm::sealed_broadcast_schedule(s);
+    schedule = s;
+    static const uint8_t kKey[16] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
     const auto device = [&](uint8_t id, const Eigen::Vector3d& p, double ppm) -> UwbDevice& {
       UwbDeviceConfig c;
       c.id = id;
@@ -40,7 +45,9 @@ struct Net {
       c.radio.crystal_ppm = ppm;
       c.radio.clock_start_ticks = wrap_soon ? uwb::kDeviceTimeModulus - uwb::seconds_to_ticks(0.3) + id * 1000003u
                                             : hash_keys(seed, {0xC10C, id}) & uwb::kDeviceTimeMask;
-      return bed.add(c);
+      UwbDevice& d = bed.add(c);
+      if (sealed) d.enable_security(kKey, 1);
+      return d;
     };
     for (uint8_t i = 0; i < 4; ++i) {
       UwbDevice& d = device(i, kAdPositions[i], kAdPpm[i]);
@@ -51,6 +58,7 @@ struct Net {
       ads_roles.push_back(std::make_unique<BroadcastResponderRole>(c));
       const float p[3] = {static_cast<float>(kAdPositions[i].x()), static_cast<float>(kAdPositions[i].y()), 0.03f};
       ads_roles.back()->set_position(p);
+      ads_roles.back()->set_auth(d.auth());
       d.set_handler(ads_roles.back().get());
       ads.push_back(&d);
     }
@@ -64,6 +72,7 @@ struct Net {
       md_roles.push_back(std::make_unique<BroadcastInitiatorRole>(c));
       logs.push_back(std::make_unique<RangeLog>());
       md_roles.back()->set_observer(logs.back().get());
+      md_roles.back()->set_auth(d.auth());
       d.set_handler(md_roles.back().get());
       md_pos.push_back(p);
       mds_dev.push_back(&d);
@@ -76,6 +85,7 @@ struct Net {
   double truth(int j, uint8_t ad) const { return (md_pos[j] - kAdPositions[ad]).norm(); }
 
   UwbTestbed bed;
+  swarm::BroadcastSchedule schedule;
   std::vector<UwbDevice*> ads, mds_dev;
   std::vector<std::unique_ptr<BroadcastResponderRole>> ads_roles;
   std::vector<std::unique_ptr<BroadcastInitiatorRole>> md_roles;
@@ -91,7 +101,7 @@ TEST(BroadcastTwrNetwork, EightMdsRangeWithEveryAdAtTheTrueDistance) {
   for (const auto& l : net.logs) before.push_back(l->ranges.size());
   net.bed.run_for(1.0);
   const swarm::BroadcastSchedule& s = swarm::BroadcastSchedule{};
-  // 8 MDs × 1.9 ms rounds: 65.8 rounds/s, 4 ranges each (issue target ≥ 240 per MD).
+  // 8 MDs × 1.71 ms rounds: 73.1 rounds/s, 4 ranges each (issue target ≥ 240 per MD).
   const double expected = 4.0 * 1e6 / (8.0 * s.round_us());
   for (size_t j = 0; j < net.logs.size(); ++j) {
     const auto n = static_cast<double>(net.logs[j]->ranges.size() - before[j]);
@@ -119,7 +129,7 @@ TEST(BroadcastTwrNetwork, RangesHoldThroughThe40BitWrap) {
     EXPECT_GT(net.logs[j]->ranges.size(), 4u * 100u);
     for (const auto& r : net.logs[j]->ranges) EXPECT_NEAR(r.range_m, net.truth(static_cast<int>(j), r.peer_id), 0.01);
   }
-  for (const auto& a : net.ads_roles) EXPECT_EQ(a->counters().bad_timestamps, 0u);
+  for (const auto& m : net.md_roles) EXPECT_EQ(m->counters().bad_timestamps, 0u);
 }
 
 TEST(BroadcastTwrNetwork, AMissingResponseStillGivesTheOthers) {
@@ -152,10 +162,38 @@ TEST(BroadcastTwrNetwork, LossAndForeignNoiseDegradeButNeverCorrupt) {
   net.start();
   net.bed.run_for(1.0);
   for (size_t j = 0; j < net.logs.size(); ++j) {
-    // A range needs the poll, the response, the final, the next poll and its response: 0.7⁵ ≈ 17 %
-    // of 4 per round, 120 rounds/s; lost predecessor polls cost nothing more.
-    EXPECT_GT(net.logs[j]->ranges.size(), 40u) << "MD" << j;
+    // A range needs the poll, the response, the next poll and its response: 0.7⁴ ≈ 24 % of 4 per
+    // round, 146 rounds/s; lost predecessor polls cost nothing more.
+    EXPECT_GT(net.logs[j]->ranges.size(), 80u) << "MD" << j;
     for (const auto& r : net.logs[j]->ranges) EXPECT_NEAR(r.range_m, net.truth(static_cast<int>(j), r.peer_id), 0.01);
+  }
+}
+
+// Security on: polls and responses sealed, the sealed schedule (+7.6 % per round): the same true
+// ranges at the sealed schedule's rate, nothing rejected, nothing late.
+TEST(BroadcastTwrNetwork, SealedRoundsRangeAsThePlainOnesAtTheSealedRate) {
+  Net net(ideal_channel(), 8, /*wrap_soon=*/false, /*seed=*/1, /*sealed=*/true);
+  net.start();
+  net.bed.run_for(0.2);
+  std::vector<size_t> before;
+  for (const auto& l : net.logs) before.push_back(l->ranges.size());
+  net.bed.run_for(1.0);
+  EXPECT_EQ(net.schedule.round_us(), 1840u);
+  const double expected = 4.0 * 1e6 / (8.0 * net.schedule.round_us());  // 272 per MD
+  for (size_t j = 0; j < net.logs.size(); ++j) {
+    const auto n = static_cast<double>(net.logs[j]->ranges.size() - before[j]);
+    EXPECT_GT(n, 0.97 * expected) << "MD" << j;
+    EXPECT_LT(n, 1.01 * expected) << "MD" << j;
+    for (const auto& r : net.logs[j]->ranges) EXPECT_NEAR(r.range_m, net.truth(static_cast<int>(j), r.peer_id), 0.01);
+    EXPECT_EQ(net.md_roles[j]->counters().frames_rejected, 0u);
+    EXPECT_EQ(net.md_roles[j]->counters().tx_refused, 0u);
+    EXPECT_EQ(net.mds_dev[j]->auth()->counters().total_rejected(), 0u);
+    EXPECT_GT(net.mds_dev[j]->auth()->counters().sealed, 70u);  // its polls, one per 14.7-ms cycle
+  }
+  for (size_t i = 0; i < net.ads.size(); ++i) {
+    EXPECT_EQ(net.ads_roles[i]->counters().frames_rejected, 0u);
+    EXPECT_EQ(net.ads_roles[i]->counters().tx_refused, 0u);
+    EXPECT_EQ(net.ads[i]->auth()->counters().total_rejected(), 0u);
   }
 }
 

@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: MIT
-// Authenticated broadcast DS-TWR (issue 18). With frame authentication on, the two frames whose
-// content the swarm trusts are sealed like the beacons (core/uwb/frame_auth.hpp: type byte |0x80,
-// then epoch, counter and an 8-byte AES-CMAC tag after the payload) and verified before use:
-//   - the response (0x0A): the AD's position and the range it returns are fused by the MD;
-//   - the final (0x0B): its poll TX / final TX / response RX times decide the range an AD
-//     computes and returns, and its entries tell each AD which response the MD heard.
-// The poll (0x09) stays plain, as the TDMA RangeInit does: it carries a sequence number only, and
-// its one use, the RX timestamp, is physical (a MAC cannot stop a relay or an early copy of it,
-// README "Security"). A forged poll makes the ADs answer an MD that is not collecting (airtime,
-// like any jammer) or re-times an MD's round; no position and no range comes of it, since a range
-// needs a verified final and reaches the MD only in a verified response. Sealing it would also put
-// 12 more bytes and a ≈ 27 µs verification into the AD's reply turnaround (broadcast_schedule.hpp).
+// Authenticated broadcast DS-TWR (issue 18). With frame authentication on, both frames of the
+// chained round are sealed like the beacons (core/uwb/frame_auth.hpp: type byte |0x80, then epoch,
+// counter and an 8-byte AES-CMAC tag after the payload) and verified before use:
+//   - the response (0x0A): the AD's position and its two intervals (Db, Rb) decide the range the
+//     MD computes and the anchor it fuses it to;
+//   - the poll (0x09): it is also the final of the MD's previous round, so its RX time decides
+//     the AD's Rb. Its content is a sequence number, but a forged poll sent just ahead of the
+//     genuine one (the schedule is predictable) would move the AD's round and shorten the range;
+//     sealed, a poll cannot be made before the MD sends it. What is left is a late copy (a relay,
+//     a delayed replay of a poll the AD did not get): it lengthens ranges, which no MAC stops
+//     (README "Security"). A verified poll of another MD also re-times an MD's round.
 // The roles own the radio (no Node), so they call these two functions with the device's FrameAuth
 // (nullptr: security off, every frame plain as before).
 #pragma once
@@ -32,7 +31,7 @@ enum class BroadcastOpen : uint8_t {
   Rejected,  // a frame of `type` that failed authentication (by reason in auth->counters())
 };
 
-// A received frame (`frame_length` with FCS) of `type` (0x0A or 0x0B), ready for its decoder in
+// A received frame (`frame_length` with FCS) of `type` (0x09 or 0x0A), ready for its decoder in
 // `plain` (≥ frame_length bytes), `plain_length` with FCS. Without `auth` only the plain type is
 // ours (a flagged one is NotOurs, as before); with it only the flagged one passes, verified (an
 // unflagged one is Rejected as MissingTag).

@@ -38,20 +38,12 @@ const uint8_t* payload_of(const uint8_t* data, size_t frame_length, uint8_t type
 
 }  // namespace
 
-const BroadcastFinalEntry* BroadcastFinal::entry_for(uint8_t ad_id) const {
-  for (uint8_t i = 0; i < entry_count && i < kMaxBroadcastAnchors; ++i) {
-    if (entries[i].ad_id == ad_id) return &entries[i];
-  }
-  return nullptr;
-}
-
 const char* to_string(BroadcastDecodeStatus status) {
   switch (status) {
     case BroadcastDecodeStatus::Ok: return "ok";
     case BroadcastDecodeStatus::NullInput: return "null input";
     case BroadcastDecodeStatus::NotOurs: return "not a frame of this type";
     case BroadcastDecodeStatus::BadLength: return "bad length";
-    case BroadcastDecodeStatus::TooManyEntries: return "too many entries";
   }
   return "?";
 }
@@ -75,26 +67,9 @@ size_t encode_broadcast_response(const BroadcastResponse& r, uint8_t src, uint8_
   p[0] = r.seq;
   for (int k = 0; k < 3; ++k) uwb::put_u16(p + 1 + 2 * k, static_cast<uint16_t>(r.position_mm[k]));
   p[7] = r.last_seq;
-  uwb::put_u16(p + 8, r.last_range_mm);
+  uwb::put_u32(p + 8, r.last_db);
+  uwb::put_u40(p + 12, uwb::wrap40(r.last_rb));
   return n + kBroadcastResponsePayload;
-}
-
-size_t encode_broadcast_final(const BroadcastFinal& f, uint8_t src, uint8_t* out, size_t capacity) {
-  if (out == nullptr || f.entry_count > kMaxBroadcastAnchors) return 0;
-  const size_t length = uwb::kHeaderLength + kBroadcastFinalFixed + size_t{f.entry_count} * kBroadcastFinalEntry;
-  if (capacity < length) return 0;
-  const size_t n = header(out, src, uwb::kBroadcastId, kBroadcastFinalType);
-  uint8_t* p = out + n;
-  p[0] = f.seq;
-  uwb::put_u40(p + 1, uwb::wrap40(f.poll_tx));
-  uwb::put_u40(p + 6, uwb::wrap40(f.final_tx));
-  p[11] = f.entry_count;
-  p += kBroadcastFinalFixed;
-  for (uint8_t i = 0; i < f.entry_count; ++i, p += kBroadcastFinalEntry) {
-    p[0] = f.entries[i].ad_id;
-    uwb::put_u40(p + 1, uwb::wrap40(f.entries[i].resp_rx));
-  }
-  return length;
 }
 
 BroadcastDecodeStatus decode_broadcast_poll(const uint8_t* data, size_t frame_length, uint8_t* src, BroadcastPoll* out) {
@@ -120,29 +95,8 @@ BroadcastDecodeStatus decode_broadcast_response(const uint8_t* data, size_t fram
   out->seq = p[0];
   for (int k = 0; k < 3; ++k) out->position_mm[k] = static_cast<int16_t>(uwb::get_u16(p + 1 + 2 * k));
   out->last_seq = p[7];
-  out->last_range_mm = uwb::get_u16(p + 8);
-  return BroadcastDecodeStatus::Ok;
-}
-
-BroadcastDecodeStatus decode_broadcast_final(const uint8_t* data, size_t frame_length, uint8_t* src, BroadcastFinal* out) {
-  size_t len = 0;
-  BroadcastDecodeStatus s = BroadcastDecodeStatus::Ok;
-  const uint8_t* p = payload_of(data, frame_length, kBroadcastFinalType, &len, &s);
-  if (p == nullptr) return s;
-  if (len < kBroadcastFinalFixed || out == nullptr) return BroadcastDecodeStatus::BadLength;
-  const uint8_t count = p[11];
-  if (count > kMaxBroadcastAnchors) return BroadcastDecodeStatus::TooManyEntries;
-  if (len != kBroadcastFinalFixed + size_t{count} * kBroadcastFinalEntry) return BroadcastDecodeStatus::BadLength;
-  if (src != nullptr) *src = data[1];
-  out->seq = p[0];
-  out->poll_tx = uwb::get_u40(p + 1);
-  out->final_tx = uwb::get_u40(p + 6);
-  out->entry_count = count;
-  const uint8_t* e = p + kBroadcastFinalFixed;
-  for (uint8_t i = 0; i < count; ++i, e += kBroadcastFinalEntry) {
-    out->entries[i].ad_id = e[0];
-    out->entries[i].resp_rx = uwb::get_u40(e + 1);
-  }
+  out->last_db = uwb::get_u32(p + 8);
+  out->last_rb = uwb::get_u40(p + 12);
   return BroadcastDecodeStatus::Ok;
 }
 

@@ -2,6 +2,7 @@
 #include "core/swarm/broadcast_twr/broadcast_initiator.hpp"
 
 #include "core/swarm/beacon/beacon_frame.hpp"
+#include "core/swarm/broadcast_twr/broadcast_ranging.hpp"
 #include "core/swarm/role_clock.hpp"
 #include "core/uwb/device_time.hpp"
 #include "core/uwb/frame.hpp"
@@ -13,16 +14,24 @@ constexpr uint32_t kPollBytes = uwb::kHeaderLength + kBroadcastPollPayload + uwb
 constexpr uint32_t kResponseBytes = uwb::kHeaderLength + kBroadcastResponsePayload + uwb::kFcsLength;
 // A programmed TX whose TxDone has not come this long after its RMARKER is abandoned.
 constexpr uint32_t kTxWatchdogUs = 1000;
+constexpr uint32_t kHandlerLatencyUs = 150;
 int64_t ticks(uint64_t us) { return static_cast<int64_t>(us_to_ticks(us)); }
 }  // namespace
 
 uwb::TimeoutUs BroadcastInitiatorRole::until(uint64_t target, uint64_t now) const { return timeout_until(target, now); }
 
+// The end of our round's response window: the last response's end + guard.
+uint64_t BroadcastInitiatorRole::window_end() const {
+  const BroadcastSchedule& s = config_.schedule;
+  return uwb::add40(planned_, ticks(s.last_response_offset_us() +
+                                    frame_tail_us(broadcast_air_bytes(kResponseBytes, auth_ != nullptr)) + config_.guard_us));
+}
+
 uwb::TimeoutUs BroadcastInitiatorRole::start(uwb::Radio& radio) {
   const BroadcastSchedule& s = config_.schedule;
   if (!s.valid() || config_.index >= s.mission_drones || config_.program_lead_us < kPreambleAndSfdUs + 20) return uwb::kNoTimeout;
   running_ = true;
-  ever_polled_ = prev_final_sent_ = heard_predecessor_ = resync_ = false;
+  ever_polled_ = prev_polled_ = heard_predecessor_ = resync_ = false;
   timing_index_ = kNone;
   silent_cycles_ = 0;
   const uint64_t now = radio.device_time_ticks();
@@ -48,8 +57,8 @@ void BroadcastInitiatorRole::plan_from(uint8_t k, uint64_t rx_ticks, uint64_t no
   timing_index_ = k;
 }
 
-void BroadcastInitiatorRole::on_other_poll(const uwb::RadioEvent& event, uint64_t now) {
-  const int k = static_cast<int>(event.data[1]) - config_.first_md_id;
+void BroadcastInitiatorRole::on_other_poll(const uint8_t* frame, uint64_t rx_ticks, uint64_t now) {
+  const int k = static_cast<int>(frame[1]) - config_.first_md_id;
   if (k < 0 || k >= config_.schedule.mission_drones || k == config_.index) {
     ++counters_.frames_ignored;
     return;
@@ -64,7 +73,7 @@ void BroadcastInitiatorRole::on_other_poll(const uwb::RadioEvent& event, uint64_
     takes = kk + 1 == config_.index || (resync_ && (timing_index_ == kNone || kk < timing_index_));
   }
   if (kk + 1 == config_.index) heard_predecessor_ = true;
-  if (takes) plan_from(kk, event.timestamp_ticks, now);
+  if (takes) plan_from(kk, rx_ticks, now);
 }
 
 void BroadcastInitiatorRole::on_response(const uwb::RadioEvent& event) {
@@ -96,17 +105,38 @@ void BroadcastInitiatorRole::on_response(const uwb::RadioEvent& event) {
   ++heard_count_;
   ++counters_.responses;
   ++counters_.frames_used;
-  // The range this AD measured in our previous round, if that round had its final.
-  if (r.last_range_mm == kNoRangeMm || !prev_final_sent_ || r.last_seq != prev_seq_) return;
+  // The intervals of our previous round with this AD, closed by this round's poll.
+  if (r.last_rb == 0 || !prev_polled_ || r.last_seq != prev_seq_) return;
+  const Heard* before = nullptr;
+  for (uint8_t h = 0; h < prev_heard_count_; ++h) {
+    if (prev_heard_[h].ad_id == src) before = &prev_heard_[h];
+  }
+  if (before == nullptr) return;  // we did not hear it then
+  const BroadcastSchedule& s = config_.schedule;
+  BroadcastRoundTimes t;
+  t.poll_tx = prev_poll_tx_;
+  t.resp_rx = before->resp_rx;
+  t.next_poll_tx = poll_tx_;
+  t.db = r.last_db;
+  t.rb = r.last_rb;
+  // A reply is at most the last response's offset; the poll-to-poll interval one cycle, or a
+  // little less or more when a predecessor's poll re-timed it (half a cycle either way).
+  const int64_t max_reply = ticks(s.last_response_offset_us() + 100u);
+  const int64_t max_cycle = ticks(uint64_t{s.cycle_us()} * 3u / 2u + s.round_us());
+  float tof = 0.0f;
+  if (!broadcast_tof_ticks(t, max_reply, max_cycle, &tof)) {
+    ++counters_.bad_timestamps;
+    return;
+  }
   uwb::RangeResult out;
   out.status = uwb::RangeStatus::Ok;
   out.method = uwb::TwrMethod::DoubleSided3;
-  out.local_is_initiator = false;  // the AD measured it (see set_observer)
+  out.local_is_initiator = false;  // see set_observer
   out.peer_id = src;
   out.sequence = r.last_seq;
   out.has_range = true;
-  out.range_m = static_cast<float>(r.last_range_mm) * 0.001f;
-  out.tof_ticks = 0.0f;
+  out.range_m = uwb::ticks_to_metres(tof);
+  out.tof_ticks = tof;
   out.has_peer_position = true;
   position_from_mm(r.position_mm, out.peer_position_m);
   out.last_rx_ticks = event.timestamp_ticks;
@@ -125,7 +155,7 @@ uwb::TimeoutUs BroadcastInitiatorRole::program_poll(uwb::Radio& radio) {
   BroadcastPoll poll;
   poll.seq = seq_;
   uint8_t bytes[uwb::kMaxFrameLength];
-  const size_t length = encode_broadcast_poll(poll, id(), bytes, sizeof bytes);
+  const size_t length = seal_broadcast(auth_, bytes, encode_broadcast_poll(poll, id(), bytes, sizeof bytes), sizeof bytes);
   uwb::TxRequest tx;
   tx.data = bytes;
   tx.length = static_cast<uint16_t>(length);
@@ -137,8 +167,8 @@ uwb::TimeoutUs BroadcastInitiatorRole::program_poll(uwb::Radio& radio) {
   tx.wait_for_response = true;
   tx.rx_delay_uus = 0;
   tx.rx_timeout_uus = static_cast<uint16_t>(
-      (s.response_offset_us(static_cast<uint8_t>(s.anchors - 1)) + frame_tail_us(broadcast_air_bytes(kResponseBytes, auth_ != nullptr)) +
-       config_.guard_us) * 1000u / 1026u);
+      (s.last_response_offset_us() + frame_tail_us(broadcast_air_bytes(kResponseBytes, auth_ != nullptr)) + config_.guard_us) *
+      1000u / 1026u);
   if (length == 0 || radio.transmit(tx) != uwb::RadioStatus::Ok) {
     ++counters_.tx_refused;
     return end_round(radio, false);
@@ -156,10 +186,7 @@ uwb::TimeoutUs BroadcastInitiatorRole::program_poll(uwb::Radio& radio) {
 uwb::TimeoutUs BroadcastInitiatorRole::collect(uwb::Radio& radio) {
   const BroadcastSchedule& s = config_.schedule;
   const uint64_t now = radio.device_time_ticks();
-  const uint64_t window_end = uwb::add40(
-      planned_, ticks(s.response_offset_us(static_cast<uint8_t>(s.anchors - 1)) +
-                      frame_tail_us(broadcast_air_bytes(kResponseBytes, auth_ != nullptr)) + config_.guard_us));
-  const int64_t left_us = ticks_to_us(uwb::diff40(window_end, now));
+  const int64_t left_us = ticks_to_us(uwb::diff40(window_end(), now));
   if (heard_count_ < s.anchors && left_us > 1) {
     radio.receive(static_cast<uint16_t>(left_us > 0xFFFF ? 0xFFFF : left_us));
   } else {
@@ -168,39 +195,16 @@ uwb::TimeoutUs BroadcastInitiatorRole::collect(uwb::Radio& radio) {
   return until(phase_until_, now);
 }
 
-uwb::TimeoutUs BroadcastInitiatorRole::program_final(uwb::Radio& radio) {
+uwb::TimeoutUs BroadcastInitiatorRole::end_round(uwb::Radio& radio, bool polled) {
   const BroadcastSchedule& s = config_.schedule;
   radio.idle();
-  counters_.missing_responses += static_cast<uint32_t>(s.anchors - heard_count_);
-  if (heard_count_ == 0) return end_round(radio, false);  // no AD to range with: no final
-  const uint64_t at = uwb::add40(planned_, ticks(s.final_offset_us()));
-  BroadcastFinal f;
-  f.seq = seq_;
-  f.poll_tx = poll_tx_;
-  f.final_tx = uwb::predicted_tx_timestamp(at, radio.tx_antenna_delay_ticks());
-  f.entry_count = heard_count_;
-  for (uint8_t h = 0; h < heard_count_; ++h) f.entries[h] = heard_[h];
-  uint8_t bytes[uwb::kMaxFrameLength];
-  const size_t length = seal_broadcast(auth_, bytes, encode_broadcast_final(f, id(), bytes, sizeof bytes), sizeof bytes);
-  uwb::TxRequest tx;
-  tx.data = bytes;
-  tx.length = static_cast<uint16_t>(length);
-  tx.delayed = true;
-  tx.tx_time_ticks = at;
-  if (length == 0 || radio.transmit(tx) != uwb::RadioStatus::Ok) {
-    ++counters_.tx_refused;
-    return end_round(radio, false);
-  }
-  phase_ = Phase::FinalProgrammed;
-  phase_until_ = uwb::add40(at, ticks(kTxWatchdogUs));
-  return until(phase_until_, radio.device_time_ticks());
-}
-
-uwb::TimeoutUs BroadcastInitiatorRole::end_round(uwb::Radio& radio, bool final_sent) {
-  const BroadcastSchedule& s = config_.schedule;
-  prev_final_sent_ = final_sent;
+  if (polled) counters_.missing_responses += static_cast<uint32_t>(s.anchors - heard_count_);
+  // This round becomes the one our next poll closes (a round not polled closes nothing).
+  prev_polled_ = polled && heard_count_ > 0;
   prev_seq_ = seq_;
-  if (final_sent) ++counters_.finals_sent;
+  prev_poll_tx_ = poll_tx_;
+  prev_heard_count_ = heard_count_;
+  for (uint8_t h = 0; h < heard_count_; ++h) prev_heard_[h] = heard_[h];
   ++seq_;
   // Our next round, one cycle on, unless our predecessor's poll re-times it.
   const uint64_t now = radio.device_time_ticks();
@@ -278,12 +282,11 @@ uwb::TimeoutUs BroadcastInitiatorRole::advance(uwb::Radio& radio) {
       phase_until_ = uwb::add40(planned_, -ticks(config_.program_lead_us));
       return until(phase_until_, now);
     case Phase::PollProgrammed:
-    case Phase::FinalProgrammed:
       radio.idle();  // the watchdog: no TxDone
       ++counters_.tx_refused;
       return end_round(radio, false);
     case Phase::Collecting:
-      return program_final(radio);
+      return end_round(radio, true);
   }
   return uwb::kNoTimeout;
 }
@@ -297,11 +300,12 @@ uwb::TimeoutUs BroadcastInitiatorRole::on_event(uwb::Radio& radio, const uwb::Ra
       if (phase_ == Phase::PollProgrammed) {
         poll_tx_ = event.timestamp_ticks;
         phase_ = Phase::Collecting;
-        // The final is programmed when every AD has answered, or at the latest here.
-        phase_until_ = uwb::add40(planned_, ticks(s.final_offset_us()) - ticks(kPreambleAndSfdUs + 11));
+        // The round ends when every AD has answered, or at the latest when the window has closed
+        // and a response received at its end has reached us (the 150-µs worst interrupt-to-handler
+        // latency, REFERENCE.md §3).
+        phase_until_ = uwb::add40(window_end(), ticks(kHandlerLatencyUs));
         return until(phase_until_, now);  // the receiver is on already (W4R)
       }
-      if (phase_ == Phase::FinalProgrammed) return end_round(radio, true);
       return until(phase_until_, now);
     case uwb::RadioEventType::RxGood: {
       const uint8_t type = usl_type_of(event.data, event.frame_length);
@@ -311,14 +315,17 @@ uwb::TimeoutUs BroadcastInitiatorRole::on_event(uwb::Radio& radio, const uwb::Ra
         } else {
           ++counters_.frames_ignored;
         }
-        if (heard_count_ >= s.anchors) return program_final(radio);
+        if (heard_count_ >= s.anchors) return end_round(radio, true);
         return collect(radio);
       }
+      uint8_t plain[uwb::kMaxFrameLength];
+      size_t plain_length = 0;
       BroadcastPoll p;
-      if (type == kBroadcastPollType && decode_broadcast_poll(event.data, event.frame_length, nullptr, &p) == BroadcastDecodeStatus::Ok) {
-        on_other_poll(event, now);
+      const BroadcastOpen opened = open_broadcast(auth_, kBroadcastPollType, event.data, event.frame_length, plain, &plain_length);
+      if (opened == BroadcastOpen::Ok && decode_broadcast_poll(plain, plain_length, nullptr, &p) == BroadcastDecodeStatus::Ok) {
+        on_other_poll(plain, event.timestamp_ticks, now);
       } else {
-        ++counters_.frames_ignored;
+        ++(opened == BroadcastOpen::Rejected ? counters_.frames_rejected : counters_.frames_ignored);
       }
       if (phase_ == Phase::PredecessorWindow && heard_predecessor_) {
         radio.idle();

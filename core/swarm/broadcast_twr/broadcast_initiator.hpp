@@ -1,9 +1,15 @@
 // SPDX-License-Identifier: MIT
-// A mission-drone ranging by broadcast DS-TWR (issue 14, item 3; broadcast_schedule.hpp): once
-// per cycle, in its round, it polls all ADs at once, collects their staggered responses, and
-// sends one final with the RX time of each response it heard. Each AD ranges from the final and
-// returns the range in its response to the MD's next poll (broadcast_responder.hpp says why);
-// a missing response costs that AD's range only, never the others'.
+// A mission-drone ranging by chained broadcast DS-TWR (issue 14, item 3; broadcast_schedule.hpp):
+// once per cycle, in its round, it polls all ADs at once and collects their staggered responses.
+// Its next poll is the final of that round: each AD's response to it carries the AD's two
+// intervals (Db, Rb), and the MD, which holds the other two (its poll TX, that AD's response RX,
+// its next poll TX), ranges (broadcast_ranging.hpp). A missing response costs that AD's range only.
+// Why the MD computes: the alternative, the AD computing as in the unchained form, needs the MD's
+// timestamps in a frame after the responses — the final (one more frame, 2.07 instead of 1.71 ms
+// per round) or the next poll (M × 6 bytes longer, its MAC verified by every AD inside the reply
+// turnaround when security is on); a range is ≈ 200 instructions (mcu_instructions →
+// broadcast_range), four per round, nothing for an MCU that also flies. The latency is one cycle
+// either way.
 // Timing: MD0 keeps the schedule; MD_j polls one round after MD_{j−1}'s poll, which it hears in a
 // short window before its own round (a dead or absent predecessor leaves it on its own cycle;
 // after `resync_after_cycles` cycles without it, the MD listens one whole cycle and follows the
@@ -39,28 +45,29 @@ struct BroadcastInitiatorConfig {
 
 struct BroadcastInitiatorCounters {
   uint32_t polls_sent = 0;
-  uint32_t finals_sent = 0;
   uint32_t responses = 0;          // responses of our rounds heard
   uint32_t missing_responses = 0;  // ADs not heard in a round we polled
   uint32_t ranges = 0;             // ranges handed to the observer
-  uint32_t tx_refused = 0;         // a delayed TX late or refused (poll or final)
+  uint32_t bad_timestamps = 0;     // returned intervals that cannot belong to our previous round
+  uint32_t tx_refused = 0;         // a delayed poll late or refused
   uint32_t retimed = 0;            // rounds timed from another MD's poll
   uint32_t resyncs = 0;            // whole cycles listened to find the schedule again
-  uint32_t frames_ignored = 0;     // foreign, malformed, other MDs' responses/finals
+  uint32_t frames_ignored = 0;     // foreign, malformed, other MDs' responses
   uint32_t frames_used = 0;        // responses taken into a round (what the MD acted on)
-  uint32_t frames_rejected = 0;    // responses that failed authentication (reasons: the FrameAuth's counters)
+  uint32_t frames_rejected = 0;    // responses and polls that failed authentication (reasons: the FrameAuth's counters)
 };
 
 class BroadcastInitiatorRole final : public uwb::EventHandler {
  public:
   explicit BroadcastInitiatorRole(const BroadcastInitiatorConfig& config) : config_(config) {}
-  // Each range arrives as a RangeResult with the AD's announced position; local_is_initiator is
-  // false because the AD measured it (the MD only receives it), as in the paper's TDMA mode.
+  // Each range arrives as a RangeResult with the AD's announced position. local_is_initiator is
+  // false although the MD polled: the MD's range handler (MissionDroneRole) takes anchor ranges as
+  // the ones it did not initiate, the paper's TDMA convention, where the AD polls.
   void set_observer(uwb::RangingObserver* observer) { observer_ = observer; }
 
-  // Frame authentication (broadcast_auth.hpp; nullptr: off): the final goes out sealed, only
-  // verified responses are taken (their RX time into the final, their range to the observer).
-  // The schedule must then be sealed_broadcast_schedule().
+  // Frame authentication (broadcast_auth.hpp; nullptr: off): the poll goes out sealed, only verified
+  // responses are taken (their RX time into the round, their intervals into a range), and only a
+  // verified poll of another MD re-times us. The schedule must then be sealed_broadcast_schedule().
   void set_auth(uwb::FrameAuth* auth) { auth_ = auth; }
 
   uwb::TimeoutUs start(uwb::Radio& radio);
@@ -74,17 +81,17 @@ class BroadcastInitiatorRole final : public uwb::EventHandler {
   uint64_t planned_poll_ticks() const { return planned_; }
 
  private:
-  enum class Phase : uint8_t { Listening, Asleep, Waking, PredecessorWindow, Idle, PollProgrammed, Collecting, FinalProgrammed };
+  enum class Phase : uint8_t { Listening, Asleep, Waking, PredecessorWindow, Idle, PollProgrammed, Collecting };
   uwb::TimeoutUs advance(uwb::Radio& radio);
   uwb::TimeoutUs between_rounds(uwb::Radio& radio);
   uwb::TimeoutUs program_poll(uwb::Radio& radio);
-  uwb::TimeoutUs program_final(uwb::Radio& radio);
-  uwb::TimeoutUs end_round(uwb::Radio& radio, bool final_sent);
+  uwb::TimeoutUs end_round(uwb::Radio& radio, bool polled);
   uwb::TimeoutUs collect(uwb::Radio& radio);
   void on_response(const uwb::RadioEvent& event);
-  void on_other_poll(const uwb::RadioEvent& event, uint64_t now);
+  void on_other_poll(const uint8_t* frame, uint64_t rx_ticks, uint64_t now);
   void plan_from(uint8_t k, uint64_t rx_ticks, uint64_t now);
   uwb::TimeoutUs until(uint64_t target, uint64_t now) const;
+  uint64_t window_end() const;
 
   BroadcastInitiatorConfig config_;
   uwb::RangingObserver* observer_ = nullptr;
@@ -96,10 +103,18 @@ class BroadcastInitiatorRole final : public uwb::EventHandler {
   uint64_t planned_ = 0;      // RMARKER of the next (or current) poll
   uint8_t seq_ = 0;
   uint64_t poll_tx_ = 0;
+  struct Heard {
+    uint8_t ad_id = 0;
+    uint64_t resp_rx = 0;  // MD device time
+  };
   uint8_t heard_count_ = 0;
-  BroadcastFinalEntry heard_[kMaxBroadcastAnchors] = {};
-  bool prev_final_sent_ = false;
+  Heard heard_[kMaxBroadcastAnchors] = {};
+  // The previous round, which this round's poll closed.
+  bool prev_polled_ = false;
   uint8_t prev_seq_ = 0;
+  uint64_t prev_poll_tx_ = 0;
+  uint8_t prev_heard_count_ = 0;
+  Heard prev_heard_[kMaxBroadcastAnchors] = {};
   uint8_t timing_index_ = 0xFF;   // the MD whose poll timed our next round (0xFF: none)
   bool heard_predecessor_ = false;
   bool resync_ = false;

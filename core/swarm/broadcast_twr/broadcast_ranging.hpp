@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: MIT
-// The range one AD takes from one broadcast DS-TWR round: the asymmetric DS-TWR of ds_twr.hpp on
-// its own four instants. With the poll at P, this AD's response at R_i and the final at F:
-//   Ra = resp_rx_i − poll_tx, Da = final_tx − resp_rx_i        (the MD's clock, from the final)
-//   Db = resp_tx_i − poll_rx, Rb = final_rx − resp_tx_i        (the AD's own clock)
-// Each AD's reply time differs (its stagger), which asymmetric DS-TWR tolerates: the clock error
-// stays ToF·(e_A + e_B)/2 (REFERENCE.md §3). Intervals come from 40-bit timestamps through
-// diff40, so a round across the counter's wrap ranges as any other.
+// The range an MD takes from one chained broadcast DS-TWR round with one AD: the asymmetric DS-TWR
+// of ds_twr.hpp whose poll is the MD's poll of round k, whose response is that AD's response, and
+// whose final is the MD's poll of round k + 1:
+//   Ra = resp_rx − poll_tx, Da = next_poll_tx − resp_rx        (the MD's clock, its own)
+//   Db = resp_tx − poll_rx, Rb = next_poll_rx − resp_tx        (the AD's clock, in its next response)
+// Da and Rb span a whole cycle (13.7 ms with 8 MDs, ≈ 220 ms with 128), Ra and Db one reply; the
+// asymmetric form tolerates that: the clock error stays ToF·(e_A + e_B)/2 (REFERENCE.md §3), and
+// the range is that of the poll and the response (Ra·Rb − Da·Db ≈ Da·(ToF_poll + ToF_resp) when
+// Da ≫ Db), one reply apart, not smeared over the cycle. The intervals exceed 32 bits beyond
+// 4.3e9 ticks (67 ms), so this form takes them in 64 bits, expanded around Ra = Db + x,
+// Rb = Da + y with small x, y as ds_twr_tof_ticks does.
 #pragma once
 
 #include <cstdint>
@@ -13,12 +17,14 @@
 namespace landloc::swarm {
 
 struct BroadcastRoundTimes {
-  uint64_t poll_tx = 0, resp_rx = 0, final_tx = 0;   // MD device time (40 bit)
-  uint64_t poll_rx = 0, resp_tx = 0, final_rx = 0;   // AD device time (40 bit)
+  uint64_t poll_tx = 0, resp_rx = 0, next_poll_tx = 0;  // MD device time (40 bit)
+  uint32_t db = 0;   // AD ticks
+  uint64_t rb = 0;   // AD ticks
 };
 
-// The time of flight in ticks; false when the intervals cannot belong to one round (negative,
-// longer than `max_round_ticks`, or too asymmetric for ds_twr_tof_ticks).
-bool broadcast_tof_ticks(const BroadcastRoundTimes& t, int64_t max_round_ticks, float* tof_ticks);
+// The time of flight in ticks; false when the intervals cannot belong to one round (not positive,
+// Ra or Db longer than `max_reply_ticks`, Da or Rb longer than `max_cycle_ticks` (≤ 2^36), or Ra − Db,
+// Rb − Da beyond 2^24 ticks, 262 µs: no clock and no distance gives that).
+bool broadcast_tof_ticks(const BroadcastRoundTimes& t, int64_t max_reply_ticks, int64_t max_cycle_ticks, float* tof_ticks);
 
 }  // namespace landloc::swarm

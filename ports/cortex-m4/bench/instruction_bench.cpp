@@ -14,9 +14,10 @@
 //   beacon_decode    the same beacon from an RX buffer
 //   beacon_range     BeaconRanger::on_beacon closing a DS-TWR from three beacons (5 m)
 //   beacon_tdoa      BeaconTdoa::on_beacon forming one TDoA (clock ratio update included)
-//   broadcast_final_encode  a broadcast DS-TWR final for 4 ADs (36-byte payload) into a TX buffer
-//   broadcast_final_decode  the same final from an RX buffer
-//   broadcast_range  one AD's range from a round (broadcast_tof_ticks: diff40 + ds_twr_tof_ticks)
+//   broadcast_response_encode  a broadcast DS-TWR response (17-byte payload) into a TX buffer
+//   broadcast_response_decode  the same response from an RX buffer
+//   broadcast_range  the MD's range to one AD from a chained round (broadcast_tof_ticks: diff40,
+//                    64-bit products, 8 MDs' 13.7-ms cycle)
 //   frame_mac_poll   seal a coordinate poll (8-byte payload: one AES-CMAC block) into a TX buffer
 //   frame_verify_poll open it again on the receiver: MAC check, replay state, payload copy
 //   frame_mac_asl_coordinates  seal the ASL coordinates of 4 ADs (26-byte payload, 3 blocks)
@@ -133,12 +134,12 @@ struct BeaconCase {
   bool formed = false;
 };
 
-// A broadcast DS-TWR round with 4 ADs; AD2 is 5 m from the MD (ToF 1066 ticks), equal crystals.
+// A chained broadcast DS-TWR round: AD2 5 m from the MD (ToF 1066 ticks), equal crystals.
 struct BroadcastCase {
-  landloc::swarm::BroadcastFinal final_msg, decoded;
+  landloc::swarm::BroadcastResponse response, decoded;
   uint8_t wire[kMaxFrameLength];
   size_t wire_length = 0;
-  uint8_t src = 0;
+  uint8_t src = 0, dst = 0;
   landloc::swarm::BroadcastDecodeStatus status;
   landloc::swarm::BroadcastRoundTimes times;
   float tof_ticks = 0.0f;
@@ -355,34 +356,33 @@ int landloc_run_checks(Report& r) {
   {
     using namespace landloc::swarm;
     static BroadcastCase bc;
-    constexpr uint64_t kMd = 1099511000000ull, kAd = 300000000ull, kTof = 1066;  // the MD's clock wraps mid-round
-    constexpr uint64_t kReply = 58146816ull, kFinal = 101597184ull;                // 350 + 2·280 µs, 1590 µs
-    bc.final_msg.seq = 3;
-    bc.final_msg.poll_tx = kMd;
-    bc.final_msg.final_tx = landloc::uwb::wrap40(kMd + kFinal);
-    bc.final_msg.entry_count = 4;
-    for (uint8_t i = 0; i < 4; ++i) bc.final_msg.entries[i] = {i, landloc::uwb::wrap40(kMd + kReply + 2 * kTof + i)};
-    measure(r, "broadcast_final_encode", [](void* c) {
+    constexpr uint64_t kMd = 1099511000000ull, kTof = 1066;   // the MD's clock wraps mid-round
+    constexpr uint64_t kReply = 65175552ull, kCycle = 874143744ull;  // 330 + 2·345 µs; 8 × 1.71 ms
+    bc.response.seq = 3;
+    bc.response.position_mm[0] = 2000;
+    bc.response.last_seq = 2;
+    bc.response.last_db = static_cast<uint32_t>(kReply);
+    bc.response.last_rb = kCycle - kReply;  // the MD's next poll 13.7 ms after its first, as the AD saw it
+    measure(r, "broadcast_response_encode", [](void* c) {
       BroadcastCase& x = as<BroadcastCase>(c);
-      x.wire_length = encode_broadcast_final(x.final_msg, 10, x.wire, sizeof x.wire);
+      x.wire_length = encode_broadcast_response(x.response, 2, 10, x.wire, sizeof x.wire);
     }, &bc);
-    r.check(bc.wire_length == kHeaderLength + kBroadcastFinalFixed + 4 * kBroadcastFinalEntry, "broadcast_final_encode wrote 4 entries");
+    r.check(bc.wire_length == kHeaderLength + kBroadcastResponsePayload, "broadcast_response_encode wrote 17 bytes");
     bc.wire_length += kFcsLength;
-    measure(r, "broadcast_final_decode", [](void* c) {
+    measure(r, "broadcast_response_decode", [](void* c) {
       BroadcastCase& x = as<BroadcastCase>(c);
-      x.status = decode_broadcast_final(x.wire, x.wire_length, &x.src, &x.decoded);
+      x.status = decode_broadcast_response(x.wire, x.wire_length, &x.src, &x.dst, &x.decoded);
     }, &bc);
-    r.check(bc.status == BroadcastDecodeStatus::Ok && bc.decoded.entries[3].resp_rx == bc.final_msg.entries[3].resp_rx,
-            "broadcast_final_decode got the final back");
-    bc.times.poll_tx = bc.decoded.poll_tx;
-    bc.times.resp_rx = bc.decoded.entries[2].resp_rx - 2;
-    bc.times.final_tx = bc.decoded.final_tx;
-    bc.times.poll_rx = kAd + kTof;
-    bc.times.resp_tx = kAd + kTof + kReply;
-    bc.times.final_rx = kAd + kFinal + kTof;
+    r.check(bc.status == BroadcastDecodeStatus::Ok && bc.decoded.last_rb == bc.response.last_rb,
+            "broadcast_response_decode got the response back");
+    bc.times.poll_tx = kMd;
+    bc.times.resp_rx = landloc::uwb::wrap40(kMd + kReply + 2 * kTof);
+    bc.times.next_poll_tx = landloc::uwb::wrap40(kMd + kCycle);
+    bc.times.db = bc.decoded.last_db;
+    bc.times.rb = bc.decoded.last_rb;
     measure(r, "broadcast_range", [](void* c) {
       BroadcastCase& x = as<BroadcastCase>(c);
-      x.ok = broadcast_tof_ticks(x.times, 121405440, &x.tof_ticks);  // a 1.9 ms round
+      x.ok = broadcast_tof_ticks(x.times, 109264896, 1748287488, &x.tof_ticks);  // a 1.71-ms round, 2 cycles
     }, &bc);
     r.check(bc.ok && bc.tof_ticks > 1065.0f && bc.tof_ticks < 1067.0f, "broadcast_range gave 1066 ticks across the wrap");
   }

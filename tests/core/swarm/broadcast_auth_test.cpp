@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Authenticated broadcast DS-TWR (core/swarm/broadcast_twr/broadcast_auth.hpp, issue 18): a sealed
-// response and final open to what was sent; forged, replayed, unsealed and altered ones are
+// response and poll open to what was sent; forged, replayed, unsealed and altered ones are
 // rejected by reason; without security nothing changes; the sealed frames fit the sealed schedule.
 #include "core/swarm/broadcast_twr/broadcast_auth.hpp"
 
@@ -23,7 +23,8 @@ std::vector<uint8_t> response_on_air(uint8_t seq, uwb::FrameAuth* auth) {
   r.position_mm[0] = 1500;
   r.position_mm[1] = -2000;
   r.last_seq = static_cast<uint8_t>(seq - 1);
-  r.last_range_mm = 4321;
+  r.last_db = 4321;
+  r.last_rb = 0xFFFFFFFF01ull;
   std::vector<uint8_t> b(uwb::kMaxFrameLength, 0);
   const size_t n = seal_broadcast(auth, b.data(), encode_broadcast_response(r, 2, 11, b.data(), b.size()), b.size());
   b.resize(n == 0 ? 0 : n + uwb::kFcsLength);
@@ -52,7 +53,8 @@ TEST(BroadcastAuth, SealedResponseOpensToWhatWasSentAndReplaysAreRejected) {
     EXPECT_EQ(dst, 11);
     EXPECT_EQ(got.seq, seq);
     EXPECT_EQ(got.position_mm[1], -2000);
-    EXPECT_EQ(got.last_range_mm, 4321);
+    EXPECT_EQ(got.last_db, 4321u);
+    EXPECT_EQ(got.last_rb, 0xFFFFFFFF01ull);
   }
   uint8_t plain[uwb::kMaxFrameLength];
   size_t n = 0;
@@ -72,62 +74,71 @@ TEST(BroadcastAuth, SealedResponseOpensToWhatWasSentAndReplaysAreRejected) {
   EXPECT_EQ(rejected(md, uwb::AuthReject::MissingTag), 1u);
   EXPECT_EQ(md.counters().accepted, 3u);
   // Another type is not ours, flagged or not, and is not counted.
-  EXPECT_EQ(open_broadcast(&md, kBroadcastFinalType, first.data(), first.size(), plain, &n), BroadcastOpen::NotOurs);
+  EXPECT_EQ(open_broadcast(&md, kBroadcastPollType, first.data(), first.size(), plain, &n), BroadcastOpen::NotOurs);
   EXPECT_EQ(md.counters().total_rejected(), 4u);
 }
 
-TEST(BroadcastAuth, SealedFinalCarriesItsTimestampsAndWithoutSecurityNothingChanges) {
+TEST(BroadcastAuth, SealedPollOpensOnceAndWithoutSecurityNothingChanges) {
   uwb::FrameAuth md, ad;
   md.set_key(kKey, 3);
   ad.set_key(kKey, 1);
-  BroadcastFinal f;
-  f.seq = 7;
-  f.poll_tx = 0xFFFFFFFF00ull;
-  f.final_tx = 0x0000001234ull;
-  f.entry_count = kMaxBroadcastAnchors;
-  for (uint8_t i = 0; i < f.entry_count; ++i) f.entries[i] = {i, 1000ull * i + 5};
   uint8_t bytes[uwb::kMaxFrameLength] = {};
-  const size_t plain_n = encode_broadcast_final(f, 10, bytes, sizeof bytes);
+  const size_t plain_n = encode_broadcast_poll(BroadcastPoll{7}, 10, bytes, sizeof bytes);
   const size_t n = seal_broadcast(&md, bytes, plain_n, sizeof bytes);
-  ASSERT_EQ(n, plain_n + uwb::kAuthTrailerLength);  // 16 ADs still fit one frame sealed
+  ASSERT_EQ(n, plain_n + uwb::kAuthTrailerLength);
   uint8_t plain[uwb::kMaxFrameLength];
   size_t pn = 0;
-  ASSERT_EQ(open_broadcast(&ad, kBroadcastFinalType, bytes, n + uwb::kFcsLength, plain, &pn), BroadcastOpen::Ok);
-  BroadcastFinal got;
-  ASSERT_EQ(decode_broadcast_final(plain, pn, nullptr, &got), BroadcastDecodeStatus::Ok);
-  EXPECT_EQ(got.poll_tx, f.poll_tx);
-  EXPECT_EQ(got.final_tx, f.final_tx);
-  EXPECT_EQ(got.entries[15].resp_rx, 15005u);
+  ASSERT_EQ(open_broadcast(&ad, kBroadcastPollType, bytes, n + uwb::kFcsLength, plain, &pn), BroadcastOpen::Ok);
+  BroadcastPoll got;
+  uint8_t src = 0;
+  ASSERT_EQ(decode_broadcast_poll(plain, pn, &src, &got), BroadcastDecodeStatus::Ok);
+  EXPECT_EQ(src, 10);
+  EXPECT_EQ(got.seq, 7);
+  // The same poll again (a replay, e.g. one sent ahead of the MD's next): rejected.
+  EXPECT_EQ(open_broadcast(&ad, kBroadcastPollType, bytes, n + uwb::kFcsLength, plain, &pn), BroadcastOpen::Rejected);
+  EXPECT_EQ(ad.counters().rejected[static_cast<int>(uwb::AuthReject::Replay)], 1u);
   // Security off: the plain frame passes as it is, a sealed one is another system's frame.
   uint8_t p2[uwb::kMaxFrameLength] = {};
-  EXPECT_EQ(seal_broadcast(nullptr, p2, encode_broadcast_final(f, 10, p2, sizeof p2), sizeof p2), plain_n);
-  EXPECT_EQ(open_broadcast(nullptr, kBroadcastFinalType, p2, plain_n + uwb::kFcsLength, plain, &pn), BroadcastOpen::Ok);
+  EXPECT_EQ(seal_broadcast(nullptr, p2, encode_broadcast_poll(BroadcastPoll{7}, 10, p2, sizeof p2), sizeof p2), plain_n);
+  EXPECT_EQ(open_broadcast(nullptr, kBroadcastPollType, p2, plain_n + uwb::kFcsLength, plain, &pn), BroadcastOpen::Ok);
   EXPECT_EQ(pn, plain_n + uwb::kFcsLength);
-  EXPECT_EQ(open_broadcast(nullptr, kBroadcastFinalType, bytes, n + uwb::kFcsLength, plain, &pn), BroadcastOpen::NotOurs);
-  // Truncated: flagged but shorter than the trailer.
-  EXPECT_EQ(open_broadcast(&ad, kBroadcastFinalType, bytes, uwb::kMinFrameLength + 3, plain, &pn), BroadcastOpen::Rejected);
+  EXPECT_EQ(open_broadcast(nullptr, kBroadcastPollType, bytes, n + uwb::kFcsLength, plain, &pn), BroadcastOpen::NotOurs);
+  // A plain poll to a secured AD: missing tag. Truncated: flagged but shorter than the trailer.
+  EXPECT_EQ(open_broadcast(&ad, kBroadcastPollType, p2, plain_n + uwb::kFcsLength, plain, &pn), BroadcastOpen::Rejected);
+  EXPECT_EQ(ad.counters().rejected[static_cast<int>(uwb::AuthReject::MissingTag)], 1u);
+  EXPECT_EQ(open_broadcast(&ad, kBroadcastPollType, bytes, uwb::kMinFrameLength + 3, plain, &pn), BroadcastOpen::Rejected);
   EXPECT_EQ(ad.counters().rejected[static_cast<int>(uwb::AuthReject::Truncated)], 1u);
 }
 
-// The airtime and MCU budget of broadcast_schedule.hpp with security on: the sealed response
-// (28 B) ends, the MD's 150-µs turnaround and the next 139-µs preamble fit the stagger; the final
-// gap holds the last response, its verification and the final's seal; the schedule grows only then.
+// The airtime and MCU budget of broadcast_schedule.hpp with security on: the sealed poll ends, the
+// AD's turnaround, the poll's verification, the response's seal and its 139-µs programming fit the
+// reply; the sealed response (35 B), the 150-µs turnaround and the next preamble fit the stagger
+// and the gap to the next poll; the schedule grows only with security, ≤ 10 % (issue 18).
 TEST(BroadcastAuth, SealedFramesFitTheSealedScheduleWhichGrowsOnlyWithSecurity) {
   const BroadcastSchedule plain{};
   const BroadcastSchedule sealed = sealed_broadcast_schedule(plain);
   ASSERT_TRUE(sealed.valid());
-  constexpr uint32_t kTurnaroundUs = 150, kResponseMacUs = 52, kFinalMacUs = 77;
+  // mcu_instructions at 168 MHz: frame_verify_poll 4 606 (28 µs), a 2-block response ≈ 8 700 (52 µs).
+  constexpr uint32_t kTurnaroundUs = 150, kPollVerifyUs = 28, kResponseMacUs = 52;
   const uint32_t response_bytes = broadcast_air_bytes(uwb::kMinFrameLength + kBroadcastResponsePayload, true);
-  const uint32_t final_bytes = broadcast_air_bytes(uwb::kMinFrameLength + kBroadcastFinalFixed + 4 * kBroadcastFinalEntry, true);
-  EXPECT_EQ(response_bytes, 28u);
+  const uint32_t poll_bytes = broadcast_air_bytes(uwb::kMinFrameLength + kBroadcastPollPayload, true);
+  EXPECT_EQ(response_bytes, 35u);
+  EXPECT_EQ(poll_bytes, 19u);
+  // A response's MAC input (header + payload + freshness) is two AES blocks, a poll's one.
+  EXPECT_LE(uwb::kHeaderLength + kBroadcastResponsePayload + uwb::kFreshnessLength, 32u);
+  EXPECT_LE(uwb::kHeaderLength + kBroadcastPollPayload + uwb::kFreshnessLength, 16u);
   EXPECT_LE(frame_tail_us(response_bytes) + kTurnaroundUs + kPreambleAndSfdUs, sealed.stagger_us);
   EXPECT_GT(frame_tail_us(response_bytes) + kTurnaroundUs + kPreambleAndSfdUs, plain.stagger_us);  // it had to grow
-  EXPECT_LE(frame_tail_us(response_bytes) + kTurnaroundUs + kResponseMacUs + kFinalMacUs + kPreambleAndSfdUs, sealed.final_gap_us);
-  EXPECT_LE(frame_tail_us(final_bytes) + kTurnaroundUs + kPreambleAndSfdUs, sealed.after_final_us);
-  const uint32_t poll_bytes = uwb::kMinFrameLength + kBroadcastPollPayload;
-  EXPECT_LE(frame_tail_us(poll_bytes) + kTurnaroundUs + kResponseMacUs + kPreambleAndSfdUs, sealed.reply_us);
-  EXPECT_EQ(plain.round_us(), 2070u);
-  EXPECT_EQ(sealed.round_us(), 2300u);  // +11.1 %: 217 instead of 241 ranges/s per MD at 8 MDs
+  EXPECT_LE(frame_tail_us(response_bytes) + kTurnaroundUs + kPreambleAndSfdUs, sealed.after_last_us);
+  EXPECT_LE(frame_tail_us(poll_bytes) + kTurnaroundUs + kPollVerifyUs + kResponseMacUs + kPreambleAndSfdUs, sealed.reply_us);
+  EXPECT_EQ(plain.round_us(), 1710u);
+  EXPECT_EQ(sealed.round_us(), 1840u);  // +7.6 %: 272 instead of 292 ranges/s per MD at 8 MDs
+  EXPECT_LE(sealed.round_us(), plain.round_us() * 1.10);
+  for (uint8_t m : {3, 8, 16}) {  // (with 1 or 2 ADs the fixed reply dominates: +15 %, +11 %)
+    BroadcastSchedule p = plain;
+    p.anchors = m;
+    EXPECT_LE(sealed_broadcast_schedule(p).round_us(), p.round_us() * 1.10) << int(m) << " ADs";
+  }
   EXPECT_EQ(sealed_broadcast_schedule(sealed).round_us(), sealed.round_us());
 }
 
