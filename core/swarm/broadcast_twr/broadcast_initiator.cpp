@@ -238,7 +238,8 @@ uwb::TimeoutUs BroadcastInitiatorRole::between_rounds(uwb::Radio& radio) {
     return until(phase_until_, now);
   }
   const bool window = config_.index > 0;
-  const uint64_t window_from = uwb::add40(planned_, -ticks(uint64_t{s.round_us()} + kPreambleAndSfdUs + config_.guard_us));
+  const uint64_t window_from =
+      uwb::add40(planned_, -ticks(uint64_t{s.round_us()} + kPreambleAndSfdUs + config_.guard_us + config_.early_us));
   const uint64_t awake_from = window ? window_from : program_at;
   const uint64_t wake_at = uwb::add40(awake_from, -ticks(config_.wake_up_us));
   if (uwb::diff40(wake_at, now) > kDueTicks) {
@@ -265,7 +266,7 @@ uwb::TimeoutUs BroadcastInitiatorRole::advance(uwb::Radio& radio) {
       phase_ = Phase::Waking;
       const uint64_t program_at = uwb::add40(planned_, -ticks(config_.program_lead_us));
       phase_until_ = config_.index > 0
-                         ? uwb::add40(planned_, -ticks(uint64_t{s.round_us()} + kPreambleAndSfdUs + config_.guard_us))
+                         ? uwb::add40(planned_, -ticks(uint64_t{s.round_us()} + kPreambleAndSfdUs + config_.guard_us + config_.early_us))
                          : program_at;
       return until(phase_until_, now);
     }

@@ -40,6 +40,9 @@ struct BroadcastInitiatorConfig {
   uint32_t program_lead_us = 300;   // a delayed TX is programmed this long before its RMARKER (≥ 139 µs)
   uint32_t guard_us = 40;           // receiver on this long before a frame's preamble is due
   uint32_t wake_up_us = 600;        // REFERENCE.md §3: ≈ 0.5 ms from sleep
+  // The predecessor's window opens this much earlier still: for a host whose software timers fire
+  // late (the Crazyflie's Loco deck task waits in whole ms: 1000); 0 where they fire on time.
+  uint32_t early_us = 0;
   uint8_t resync_after_cycles = 3;
 };
 

@@ -120,6 +120,14 @@ typedef struct distanceMeasurement_s {
   float distance;
   float stdDev;
 } distanceMeasurement_t;
+/* src/modules/interface/stabilizer_types.h: a TDoA (LPS TDoA2/3 fill it; the estimators' mm_tdoa:
+ * distanceDiff = |x − anchorPositions[1]| − |x − anchorPositions[0]|). */
+typedef struct tdoaMeasurement_s {
+  point_t anchorPositions[2];
+  uint8_t anchorIds[2];
+  float distanceDiff;
+  float stdDev;
+} tdoaMeasurement_t;
 typedef struct state_s {
   attitude_t attitude; /* deg, legacy CF2 body frame: pitch inverted */
   quaternion_t attitudeQuaternion;
@@ -173,6 +181,7 @@ typedef enum {
 typedef struct {
   MeasurementType type;
   union {
+    tdoaMeasurement_t tdoa;
     distanceMeasurement_t distance;
     tofMeasurement_t tof;
     flowMeasurement_t flow;
@@ -323,6 +332,12 @@ static inline void estimatorEnqueueDistance(const distanceMeasurement_t* distanc
   measurement_t m;
   m.type = MeasurementTypeDistance;
   m.data.distance = *distance;
+  estimatorEnqueue(&m);
+}
+static inline void estimatorEnqueueTDOA(const tdoaMeasurement_t* tdoa) {
+  measurement_t m;
+  m.type = MeasurementTypeTDOA;
+  m.data.tdoa = *tdoa;
   estimatorEnqueue(&m);
 }
 #endif

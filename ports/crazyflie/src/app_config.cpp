@@ -14,6 +14,12 @@ AppConfig app_config_from(const landloc_params_t& p) {
   c.mission_drones = p.mds == 0 ? 1 : (p.mds > 64 ? 64 : p.mds);  // core: MD ids span first_md_id + 0..63
   c.first_ad_id = p.firstAd;
   c.first_md_id = p.firstMd;
+  c.ranging = p.rangingMode <= static_cast<uint8_t>(RangingMode::Tdoa) ? static_cast<RangingMode>(p.rangingMode) : RangingMode::TdmaTwr;
+  // Broadcast DS-TWR: an MD polls in round id − firstMd of mds; outside them it would never poll.
+  if (c.ranging == RangingMode::BroadcastTwr && c.role == SwarmRole::MissionDrone &&
+      (c.id < c.first_md_id || c.id - c.first_md_id >= c.mission_drones)) {
+    c.ranging = RangingMode::TdmaTwr;
+  }
   // An AD's index must be one of the swarm's: otherwise it would poll outside every slot.
   if (c.role == SwarmRole::AnchorDrone && (c.id < c.first_ad_id || c.ad_index() >= c.anchors)) {
     c.id = c.first_ad_id;
@@ -49,6 +55,9 @@ int config_refusals(const landloc_params_t& p, const char* out[kMaxRefusals]) {
   say(!(p.height > 0.1f) || !(p.flyTime > 1.0f), "LANDLOC: height <= 0.1 m or flyTime <= 1 s: raised to 0.1 m / 1 s");
   say(p.aslMeas == 0, "LANDLOC: aslMeas 0 (ranges per AD pair): 100");
   say(p.system > 2, "LANDLOC: system is neither 0 (ideal), 1 (automatic) nor 2 (self-localizing): an AD's fly runs 1");
+  say(p.rangingMode > 2, "LANDLOC: rangingMode is neither 0 (tdma-twr), 1 (broadcast-twr) nor 2 (tdoa): runs 0");
+  say(p.rangingMode == 1 && c.ranging != RangingMode::BroadcastTwr,
+      "LANDLOC: broadcast-twr MD id is not one of firstMd .. firstMd+mds-1: runs tdma-twr");
   return n;
 }
 

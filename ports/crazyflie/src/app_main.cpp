@@ -250,7 +250,8 @@ static void landloc_init(dwDevice_t* dev) {
   const char* refused[landloc::cf::kMaxRefusals];
   const int n = landloc::cf::config_refusals(landlocParams, refused);
   for (int i = 0; i < n; ++i) consolePrintf("%s\n", refused[i]);
-  g_algorithm.init(dev, landloc::cf::app_config_from(landlocParams), &landloc::cf::g_sink, &landloc::cf::clock_us);
+  g_algorithm.init(dev, landloc::cf::app_config_from(landlocParams), &landloc::cf::g_sink, &landloc::cf::clock_us,
+                   &landloc::cf::g_sink);
 }
 
 static uint32_t landloc_on_event(dwDevice_t*, uwbEvent_t event) {

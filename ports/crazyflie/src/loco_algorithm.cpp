@@ -7,12 +7,41 @@
 
 namespace landloc::cf {
 namespace {
+// The deck's task waits in whole ms (next_wait_ms rounds up; FreeRTOS ticks of 1 ms), so a
+// software deadline of the scalable roles is met up to 1 ms late. Their receivers come on and
+// their delayed TX is programmed that much earlier than in the simulator's roles (which are woken
+// on the µs): the beacon slot 1.6 ms with a 1.2-ms programming lead (valid: lead + 330 ≤ slot;
+// the previous slot's beacon still ends before it), receivers on 1.3 ms before a burst or a
+// predecessor's poll, radios woken 1 ms earlier, an MD's poll programmed 1.3 ms ahead.
+constexpr uint32_t kDeckLatenessUs = 1000;
+constexpr uint32_t kBeaconSlotUs = 1600;
+constexpr uint32_t kBeaconLeadUs = 1200;
+swarm::BeaconSchedule port_beacon_schedule(uint8_t anchors) {
+  swarm::BeaconSchedule b;
+  b.anchors = anchors;
+  b.slot_us = kBeaconSlotUs;
+  b.program_lead_us = kBeaconLeadUs;
+  if (b.cycle_us < uint32_t{anchors} * b.slot_us) b.cycle_us = uint32_t{anchors} * b.slot_us;  // > 6 ADs: a longer cycle
+  return b;
+}
 constexpr uint8_t kRequestServe = 1;
 constexpr uint8_t kRequestStop = 2;
 constexpr uint8_t kRequestAsl = 3;
 }  // namespace
 
+const char* to_string(RangingMode mode) {
+  switch (mode) {
+    case RangingMode::TdmaTwr: return "tdma-twr";
+    case RangingMode::BroadcastTwr: return "broadcast-twr";
+    case RangingMode::Tdoa: return "tdoa";
+  }
+  return "?";
+}
+
 bool same_stack(const AppConfig& a, const AppConfig& b) {
+  // The broadcast schedule is N rounds long: its MD count is part of the stack.
+  if (a.ranging != b.ranging) return false;
+  if (a.ranging == RangingMode::BroadcastTwr && a.mission_drones != b.mission_drones) return false;
   return a.role == b.role && a.id == b.id && a.anchors == b.anchors && a.first_ad_id == b.first_ad_id &&
          a.first_md_id == b.first_md_id && a.slot_us == b.slot_us && a.range_std_dev_m == b.range_std_dev_m &&
          a.radio.tx_antenna_delay_ticks == b.radio.tx_antenna_delay_ticks &&
@@ -24,18 +53,22 @@ bool same_stack(const AppConfig& a, const AppConfig& b) {
          std::memcmp(a.security_key, b.security_key, sizeof a.security_key) == 0;
 }
 
-void LocoAlgorithm::init(dwDevice_s* dev, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock) {
+void LocoAlgorithm::init(dwDevice_s* dev, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock,
+                         TdoaOutput* tdoa_sink) {
   config_ = config;
   sink_ = sink;
+  tdoa_sink_ = tdoa_sink;
   clock_ = clock;
   radio_.attach(dev, config_.radio);
   air_ = &radio_;
   build();
 }
 
-void LocoAlgorithm::init_on(uwb::Radio* radio, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock) {
+void LocoAlgorithm::init_on(uwb::Radio* radio, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock,
+                            TdoaOutput* tdoa_sink) {
   config_ = config;
   sink_ = sink;
+  tdoa_sink_ = tdoa_sink;
   clock_ = clock;
   air_ = radio;
   build();
@@ -62,6 +95,16 @@ void LocoAlgorithm::build() {
   ad_ = nullptr;
   md_ = nullptr;
   asl_ = nullptr;
+  beacon_ad_ = nullptr;
+  listener_ = nullptr;
+  bcast_ad_ = nullptr;
+  bcast_md_ = nullptr;
+  uwb::FrameAuth* auth = config_.security ? &auth_ : nullptr;
+  swarm::BroadcastSchedule bs;
+  bs.anchors = config_.anchors;
+  // At least 4 rounds per cycle (6.8 ms): an MD's early wake, window and 1.3-ms programming lead
+  // (kDeckLatenessUs above) must fit between two of its rounds; rounds of absent MDs stay empty.
+  bs.mission_drones = config_.mission_drones > 4 ? config_.mission_drones : 4;
   asl_posted_ = swarm::AslPhase::Idle;
   if (config_.role == SwarmRole::AnchorDrone) {
     responder_ = new (responder_storage_) uwb::TwrResponder(*node_, config_.twr, this);
@@ -77,6 +120,26 @@ void LocoAlgorithm::build() {
     a.first_md_id = config_.first_md_id;
     a.slot_us = config_.slot_us;
     ad_ = new (ad_storage_) swarm::AnchorDroneRole(*node_, *initiator_, *messenger_, a);
+    // The mode's serving role, in the slot of the same swarm (started by a serve request).
+    if (config_.ranging == RangingMode::Tdoa) {
+      swarm::BeaconAnchorConfig b;
+      b.index = slot.index;
+      b.first_ad_id = slot.first_ad_id;
+      b.schedule = port_beacon_schedule(slot.anchors);
+      b.guard_us += kDeckLatenessUs;
+      b.wake_up_us += kDeckLatenessUs;
+      beacon_ad_ = new (beacon_ad_storage_) swarm::BeaconAnchorRole(b);
+      beacon_ad_->set_auth(auth);
+    } else if (config_.ranging == RangingMode::BroadcastTwr) {
+      swarm::BroadcastResponderConfig b;
+      b.index = slot.index;
+      b.first_ad_id = slot.first_ad_id;
+      b.first_md_id = config_.first_md_id;
+      bs.anchors = slot.anchors;
+      b.schedule = auth != nullptr ? swarm::sealed_broadcast_schedule(bs) : bs;
+      bcast_ad_ = new (bcast_ad_storage_) swarm::BroadcastResponderRole(b);
+      bcast_ad_->set_auth(auth);
+    }
   } else {
     swarm::MissionDroneConfig m;
     m.first_ad_id = config_.first_ad_id;
@@ -90,6 +153,32 @@ void LocoAlgorithm::build() {
   deadline_armed_ = false;
   ++counters_.rebuilds;
   arm(node_->resume(*air_));
+  // An MD in a scalable mode: its role owns the radio from now on.
+  if (md_ != nullptr && config_.ranging == RangingMode::Tdoa) {
+    swarm::BeaconListenerConfig l;
+    l.tdoa.first_ad_id = config_.first_ad_id;
+    l.tdoa.anchors = config_.anchors;
+    l.schedule = port_beacon_schedule(config_.anchors);
+    l.guard_us += kDeckLatenessUs;
+    l.wake_up_us += kDeckLatenessUs;
+    listener_ = new (listener_storage_) swarm::BeaconListenerRole(l);
+    listener_->set_sink(this);
+    listener_->set_auth(auth);
+    arm(listener_->start(*air_));
+  } else if (md_ != nullptr && config_.ranging == RangingMode::BroadcastTwr) {
+    swarm::BroadcastInitiatorConfig b;
+    b.index = static_cast<uint8_t>(config_.id - config_.first_md_id);
+    b.first_md_id = config_.first_md_id;
+    b.first_ad_id = config_.first_ad_id;
+    b.schedule = auth != nullptr ? swarm::sealed_broadcast_schedule(bs) : bs;
+    b.program_lead_us += kDeckLatenessUs;
+    b.wake_up_us += kDeckLatenessUs;
+    b.early_us = kDeckLatenessUs;
+    bcast_md_ = new (bcast_md_storage_) swarm::BroadcastInitiatorRole(b);
+    bcast_md_->set_observer(md_);  // its ranges as the TDMA ranges: MissionDroneRole → the sink
+    bcast_md_->set_auth(auth);
+    arm(bcast_md_->start(*air_));
+  }
   snapshot();
 }
 
@@ -106,14 +195,50 @@ void LocoAlgorithm::begin_asl(float hover_z_m, uint16_t measurements_per_pair) {
   arm(asl_->begin(*air_));
 }
 
+bool LocoAlgorithm::ad_running() const {
+  if (ad_ == nullptr) return false;
+  if (beacon_ad_ != nullptr) return beacon_ad_->running();
+  if (bcast_ad_ != nullptr) return bcast_ad_->running();
+  return ad_->running();
+}
+
+void LocoAlgorithm::start_serving(const float position_m[3]) {
+  // A serving AD announces a new position from its next frame.
+  if (beacon_ad_ != nullptr) {
+    beacon_ad_->set_position(position_m);
+    if (!beacon_ad_->running()) arm(beacon_ad_->start(*air_));
+  } else if (bcast_ad_ != nullptr) {
+    bcast_ad_->set_position(position_m);
+    if (!bcast_ad_->running()) arm(bcast_ad_->start(*air_));
+  } else {
+    ad_->set_position(position_m);
+    if (!ad_->running()) arm(ad_->start(*air_));
+  }
+}
+
+void LocoAlgorithm::stop_serving() {
+  if (beacon_ad_ != nullptr && beacon_ad_->running()) {
+    beacon_ad_->stop(*air_);
+    arm(node_->resume(*air_));  // the Node has the radio again
+  } else if (bcast_ad_ != nullptr && bcast_ad_->running()) {
+    bcast_ad_->stop(*air_);
+    arm(node_->resume(*air_));
+  } else if (ad_->running()) {
+    ad_->stop(*air_);
+  }
+}
+
 void LocoAlgorithm::snapshot() {
-  serving_.store(ad_ != nullptr && ad_->running(), std::memory_order_release);
+  serving_.store(ad_running(), std::memory_order_release);
   converged_.store(ranging_converged(config_.converged_ranges), std::memory_order_release);
   if (md_ != nullptr) {
     uint8_t n = 0;
-    for (uint8_t k = 0; k < config_.anchors; ++k) n = static_cast<uint8_t>(n + (md_->ranges_from(k) >= config_.converged_ranges));
+    for (uint8_t k = 0; k < config_.anchors && k < kMaxAnchors; ++k) {
+      const uint32_t got = listener_ != nullptr ? tdoas_from_[k] : md_->ranges_from(k);
+      n = static_cast<uint8_t>(n + (got >= config_.converged_ranges));
+    }
     anchors_converged_.store(n, std::memory_order_release);
-    md_ranges_.store(md_->counters().ranges, std::memory_order_release);
+    md_ranges_.store(md_->counters().ranges + tdoas_, std::memory_order_release);
   }
   // The ASL's outcome, posted whole when its phase moves (the app task reads the newest).
   if (asl_ != nullptr && asl_->phase() != asl_posted_) {
@@ -143,6 +268,7 @@ void LocoAlgorithm::update_config(const AppConfig& config) {
   md_count_param_ = config.mission_drones;
   config_.mission_drones = config.mission_drones;
   if (ad_ == nullptr) return;  // an MD answers whoever polls it
+  if (config_.ranging == RangingMode::Tdoa) return;  // beacons do not depend on the MD count
   if (ad_->running()) {
     if (config_.ad_index() == 0) {
       ad_->announce_mission_drones(config.mission_drones);  // broadcast in AD0's next slot
@@ -189,7 +315,7 @@ void LocoAlgorithm::take_requests() {
   MailMessage<4> r;
   if (!requests_.take(&r) || ad_ == nullptr) return;
   if (r.kind == kRequestStop) {
-    if (ad_->running()) ad_->stop(*air_);
+    stop_serving();
     return;
   }
   if (r.kind == kRequestAsl) {
@@ -199,18 +325,21 @@ void LocoAlgorithm::take_requests() {
   if (r.kind != kRequestServe) return;
   const float leader_f = r.value[3];
   const uint8_t leader = leader_f >= 0.0f && leader_f < static_cast<float>(config_.anchors) ? static_cast<uint8_t>(leader_f) : 0;
-  if (!ad_->running() && (asl_ != nullptr || leader != serve_leader_)) {
+  if (!ad_running() && (asl_ != nullptr || leader != serve_leader_)) {
     // Serving after the ASL: the AD role in the slot of the swarm that remains (a new stack;
     // the ASL's exchanges, if any still run, are abandoned: the ASL is over for this AD).
     serve_leader_ = leader;
     build();
   }
-  ad_->set_position(r.value);  // a serving AD announces the new one from its next poll
-  if (!ad_->running()) arm(ad_->start(*air_));
+  start_serving(r.value);
 }
 
 uwb::EventHandler& LocoAlgorithm::handler() {
   if (asl_ != nullptr) return *asl_;
+  if (beacon_ad_ != nullptr && beacon_ad_->running()) return *beacon_ad_;
+  if (bcast_ad_ != nullptr && bcast_ad_->running()) return *bcast_ad_;
+  if (listener_ != nullptr) return *listener_;
+  if (bcast_md_ != nullptr) return *bcast_md_;
   if (ad_ != nullptr) return *ad_;
   return *node_;
 }
@@ -260,7 +389,7 @@ uint32_t LocoAlgorithm::on_event(LocoEvent event) {
 
 uint32_t LocoAlgorithm::next_wait_ms() const {
   uint32_t cap = kWaitForeverMs;
-  if (ad_ != nullptr && !ad_->running()) cap = kRequestPollMs;  // also during the ASL: its serve request
+  if (ad_ != nullptr && !ad_running()) cap = kRequestPollMs;  // also during the ASL: its serve request
   if (!deadline_armed_) return cap;
   const uint64_t now = clock_();
   if (deadline_us_ <= now) return 1;
@@ -277,9 +406,30 @@ void LocoAlgorithm::on_range(const uwb::RangeResult& result) {
   }
 }
 
+void LocoAlgorithm::on_tdoa(const est::TdoaMeasurement& m, uint64_t rx_timestamp) {
+  ++tdoas_;
+  const uint8_t ids[2] = {m.id0, m.id1};
+  const float* pos[2] = {m.anchor0_m, m.anchor1_m};
+  for (int e = 0; e < 2; ++e) {
+    const int k = static_cast<int>(ids[e]) - config_.first_ad_id;
+    if (k < 0 || k >= kMaxAnchors) continue;
+    ++tdoas_from_[k];
+    for (int a = 0; a < 3; ++a) tdoa_anchor_m_[k][a] = pos[e][a];
+    tdoa_anchor_known_[k] = true;
+  }
+  (void)rx_timestamp;
+  if (tdoa_sink_ != nullptr) tdoa_sink_->put_tdoa(m);
+}
+
 bool LocoAlgorithm::anchor_position(uint8_t anchor_id, float out_m[3]) const {
   if (md_ == nullptr || anchor_id < config_.first_ad_id) return false;
-  return md_->anchor_position(static_cast<uint8_t>(anchor_id - config_.first_ad_id), out_m);
+  const int k = anchor_id - config_.first_ad_id;
+  if (listener_ != nullptr) {
+    if (k >= kMaxAnchors || !tdoa_anchor_known_[k]) return false;
+    for (int a = 0; a < 3; ++a) out_m[a] = tdoa_anchor_m_[k][a];
+    return true;
+  }
+  return md_->anchor_position(static_cast<uint8_t>(k), out_m);
 }
 
 uint8_t LocoAlgorithm::anchor_ids(uint8_t* out, int max_count) const {
@@ -287,15 +437,16 @@ uint8_t LocoAlgorithm::anchor_ids(uint8_t* out, int max_count) const {
   float p[3];
   if (md_ == nullptr) return 0;
   for (uint8_t k = 0; k < config_.anchors && n < max_count; ++k) {
-    if (md_->anchor_position(k, p)) out[n++] = static_cast<uint8_t>(config_.first_ad_id + k);
+    const auto id = static_cast<uint8_t>(config_.first_ad_id + k);
+    if (anchor_position(id, p)) out[n++] = id;
   }
   return n;
 }
 
 bool LocoAlgorithm::ranging_converged(uint32_t min_ranges) const {
   if (md_ == nullptr || config_.anchors == 0) return false;
-  for (uint8_t k = 0; k < config_.anchors; ++k) {
-    if (md_->ranges_from(k) < min_ranges) return false;
+  for (uint8_t k = 0; k < config_.anchors && k < kMaxAnchors; ++k) {
+    if ((listener_ != nullptr ? tdoas_from_[k] : md_->ranges_from(k)) < min_ranges) return false;
   }
   return true;
 }

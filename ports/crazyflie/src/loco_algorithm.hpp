@@ -3,6 +3,16 @@
 // and a Messenger over the DW1000 adapter, and on top either core's AnchorDroneRole (TDMA polls
 // with the AD's position, AD0 leading, MD-count broadcast) or core's MissionDroneRole (answers,
 // hands every range with the anchor position it carried to an AnchorRangeSink).
+// The ranging mode (landloc.rangingMode, issue 14) picks what a serving AD and an MD run; the
+// Node, the ASL and the rest stay as in TDMA:
+//   0 tdma-twr       the paper's TDMA (above);
+//   1 broadcast-twr  a serving AD runs core's BroadcastResponderRole, an MD its
+//                    BroadcastInitiatorRole (one poll to all ADs per round), whose ranges reach the
+//                    MissionDroneRole as the TDMA ranges do;
+//   2 tdoa           a serving AD beacons (BeaconAnchorRole), an MD only listens
+//                    (BeaconListenerRole) and its TDoAs go to a TdoaSink (the firmware's
+//                    estimatorEnqueueTDOA).
+// These roles own the radio while they run (no Node); an MD's runs from the stack's (re)build.
 //
 // The Loco deck's task (locodeck.c uwbTask) is the event loop: it calls onEvent for every
 // interrupt (TX done, RX good, RX timeout, RX failed) and, when the wait it was told to do runs
@@ -21,6 +31,10 @@
 #include "core/swarm/anchor_drone.hpp"
 #include "core/swarm/asl/asl_frame.hpp"
 #include "core/swarm/asl/asl_role.hpp"
+#include "core/swarm/beacon/beacon_anchor.hpp"
+#include "core/swarm/beacon/beacon_listener.hpp"
+#include "core/swarm/broadcast_twr/broadcast_initiator.hpp"
+#include "core/swarm/broadcast_twr/broadcast_responder.hpp"
 #include "core/swarm/mission_drone.hpp"
 #include "core/uwb/messaging.hpp"
 #include "core/uwb/frame_auth.hpp"
@@ -47,8 +61,12 @@ enum class SwarmRole : uint8_t {
   AnchorDrone = 1,   // polls the MDs in its TDMA slot with its own position
 };
 
+enum class RangingMode : uint8_t { TdmaTwr = 0, BroadcastTwr = 1, Tdoa = 2 };
+const char* to_string(RangingMode mode);
+
 struct AppConfig {
   SwarmRole role = SwarmRole::MissionDrone;
+  RangingMode ranging = RangingMode::TdmaTwr;
   uint8_t id = 10;  // UWB id
   uint8_t anchors = 4;
   uint8_t mission_drones = 4;
@@ -89,17 +107,31 @@ struct AlgorithmCounters {
 
 using ClockUs = uint64_t (*)();
 
-class LocoAlgorithm final : public uwb::RangingObserver {
+// Where an MD's TDoAs go (tdoa mode): the firmware's estimator queue (QueueRangeSink). Not core's
+// TdoaSink, which LocoAlgorithm itself is: one name per hop keeps the stack check's virtual-call
+// resolution free of a false recursion.
+class TdoaOutput {
+ public:
+  virtual void put_tdoa(const est::TdoaMeasurement& m) = 0;
+
+ protected:
+  ~TdoaOutput() = default;
+};
+
+class LocoAlgorithm final : public uwb::RangingObserver, public swarm::TdoaSink {
  public:
   // Trivially constructible, for static storage; init() builds the stack in place.
   LocoAlgorithm() = default;
 
   // The deck's init(dev): (re)builds the stack and leaves the radio listening. `sink` receives
   // an MD's ranges (the estimator).
-  void init(dwDevice_s* dev, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock);
+  // `tdoa_sink` receives an MD's TDoAs in the tdoa mode (nullptr: they are only counted).
+  void init(dwDevice_s* dev, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock,
+            TdoaOutput* tdoa_sink = nullptr);
   // The same stack over another core radio (the host tests' SimRadio): events then come in
   // through on_radio_event, not the deck's uwbEvent_t.
-  void init_on(uwb::Radio* radio, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock);
+  void init_on(uwb::Radio* radio, const AppConfig& config, swarm::AnchorRangeSink* sink, ClockUs clock,
+               TdoaOutput* tdoa_sink = nullptr);
   // Called with the parameters before every event. A changed stack is rebuilt once no exchange
   // runs. A changed MD count on a serving AD0 goes to the role's broadcast (followers and MDs
   // learn it over the air, as in core); on a serving follower it is ignored; otherwise it is
@@ -150,6 +182,14 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   // The initiator's and (for an AD) the responder's results: nothing to do but count; an MD's
   // responder reports to its MissionDroneRole directly.
   void on_range(const uwb::RangeResult& result) override;
+  // The MD's listener's TDoAs (tdoa mode): counted per anchor for the take-off gate, handed on.
+  void on_tdoa(const est::TdoaMeasurement& m, uint64_t rx_timestamp) override;
+  uint32_t tdoas() const { return tdoas_; }
+  // The scalable modes' roles (nullptr when not built: another mode or role).
+  const swarm::BeaconAnchorRole* beacon_role() const { return beacon_ad_; }
+  const swarm::BeaconListenerRole* listener_role() const { return listener_; }
+  const swarm::BroadcastResponderRole* broadcast_responder() const { return bcast_ad_; }
+  const swarm::BroadcastInitiatorRole* broadcast_initiator() const { return bcast_md_; }
   uint32_t ranges_ok() const { return ranges_ok_; }
   uint32_t ranges_failed() const { return ranges_failed_; }
 
@@ -160,6 +200,10 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   void snapshot();
   uwb::EventHandler& handler();
   void arm(uwb::TimeoutUs timeout_us);
+  // Whether a serving AD's role runs (the TDMA role or the mode's), and starting / stopping it.
+  bool ad_running() const;
+  void start_serving(const float position_m[3]);
+  void stop_serving();
   uint32_t next_wait_ms() const;
   bool exchange_running() const;
 
@@ -175,6 +219,10 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   alignas(swarm::AnchorDroneRole) unsigned char ad_storage_[sizeof(swarm::AnchorDroneRole)] = {};
   alignas(swarm::MissionDroneRole) unsigned char md_storage_[sizeof(swarm::MissionDroneRole)] = {};
   alignas(swarm::AslRole) unsigned char asl_storage_[sizeof(swarm::AslRole)] = {};
+  alignas(swarm::BeaconAnchorRole) unsigned char beacon_ad_storage_[sizeof(swarm::BeaconAnchorRole)] = {};
+  alignas(swarm::BeaconListenerRole) unsigned char listener_storage_[sizeof(swarm::BeaconListenerRole)] = {};
+  alignas(swarm::BroadcastResponderRole) unsigned char bcast_ad_storage_[sizeof(swarm::BroadcastResponderRole)] = {};
+  alignas(swarm::BroadcastInitiatorRole) unsigned char bcast_md_storage_[sizeof(swarm::BroadcastInitiatorRole)] = {};
   // Kept across rebuilds: a rebuild with the same key and epoch continues the counter, so the
   // receivers never see it go back (a counter reset in one epoch would read as a replay).
   uwb::FrameAuth auth_{};
@@ -188,6 +236,16 @@ class LocoAlgorithm final : public uwb::RangingObserver {
   swarm::AnchorDroneRole* ad_ = nullptr;
   swarm::MissionDroneRole* md_ = nullptr;
   swarm::AslRole* asl_ = nullptr;  // while the ASL runs (and after, until serving), the handler
+  swarm::BeaconAnchorRole* beacon_ad_ = nullptr;
+  swarm::BeaconListenerRole* listener_ = nullptr;
+  swarm::BroadcastResponderRole* bcast_ad_ = nullptr;
+  swarm::BroadcastInitiatorRole* bcast_md_ = nullptr;
+  TdoaOutput* tdoa_sink_ = nullptr;
+  static constexpr uint8_t kMaxAnchors = 16;
+  uint32_t tdoas_ = 0;
+  uint32_t tdoas_from_[kMaxAnchors] = {};     // TDoAs naming anchor k (either end)
+  float tdoa_anchor_m_[kMaxAnchors][3] = {};  // its announced position, from them
+  bool tdoa_anchor_known_[kMaxAnchors] = {};
   uint8_t serve_leader_ = 0;       // the ASL leader the AD role's slot is built for
   uwb::Radio* air_ = nullptr;      // the radio the stack runs on: &radio_ on the drone
   bool deadline_armed_ = false;

@@ -96,6 +96,23 @@ void OotEstimator::process(const measurement_t& m, uint32_t t_us) {
       ++counters_.ranges;
       break;
     }
+    case MeasurementTypeTDOA: {  // an MD in the tdoa ranging mode (QueueRangeSink::on_tdoa)
+      est::TdoaMeasurement d;
+      const point_t* a = m.data.tdoa.anchorPositions;
+      d.anchor0_m[0] = a[0].x;
+      d.anchor0_m[1] = a[0].y;
+      d.anchor0_m[2] = a[0].z;
+      d.anchor1_m[0] = a[1].x;
+      d.anchor1_m[1] = a[1].y;
+      d.anchor1_m[2] = a[1].z;
+      d.id0 = m.data.tdoa.anchorIds[0];
+      d.id1 = m.data.tdoa.anchorIds[1];
+      d.distance_diff_m = m.data.tdoa.distanceDiff;
+      d.std_m = m.data.tdoa.stdDev;
+      estimator_->add_tdoa(d, t_us);
+      ++counters_.tdoas;
+      break;
+    }
     default: ++counters_.ignored; break;
   }
 }

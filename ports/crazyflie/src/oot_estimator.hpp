@@ -41,8 +41,9 @@ struct OotCounters {
   uint32_t flow = 0;
   uint32_t tof = 0;
   uint32_t ranges = 0;
+  uint32_t tdoas = 0;
   uint32_t at_rest = 0;
-  uint32_t ignored = 0;  // measurement types core's estimator does not use (baro, TDoA, …)
+  uint32_t ignored = 0;  // measurement types core's estimator does not use (baro, …)
   uint32_t published = 0;
 };
 

@@ -52,10 +52,17 @@ class SimEstimator final : public EstimatorLink {
   uint32_t applied_ = 0;
 };
 
+// An MD's TDoAs (tdoa mode) into the simulated EKF, as estimatorEnqueueTDOA does on the drone.
+struct DroneTdoaSink final : TdoaOutput {
+  explicit DroneTdoaSink(sim::Drone& d) : drone(d) {}
+  void put_tdoa(const est::TdoaMeasurement& m) override { drone.fuse_tdoa(m); }
+  sim::Drone& drone;
+};
+
 struct SimCrazyflie {
   SimCrazyflie(sim::EventQueue& q, sim::Medium& medium, const sim::DroneConfig& dc, const sim::SimRadioConfig& rc,
                uint64_t seed)
-      : drone(q, nullptr, dc, seed), radio(q, medium, rc, seed), estimator(drone) {}
+      : drone(q, nullptr, dc, seed), radio(q, medium, rc, seed), estimator(drone), tdoa(drone) {}
   sim::Drone drone;
   sim::SimRadio radio;
   LocoAlgorithm algo;
@@ -63,6 +70,7 @@ struct SimCrazyflie {
   landloc_params_t params{};
   landloc_log_t log{};
   SimEstimator estimator;
+  DroneTdoaSink tdoa;
   sim::EventId wake = sim::kNoEvent;
   bool took_off = false;
   double max_error_m = 0.0;  // estimate vs truth while airborne (MD)
@@ -92,7 +100,7 @@ class Swarm {
     const char* refused[kMaxRefusals];
     const int n = config_refusals(cf->params, refused);
     for (int i = 0; i < n; ++i) fake::console.push_back(refused[i]);
-    cf->algo.init_on(&cf->radio, app_config_from(cf->params), &cf->drone, &sim_clock_us);
+    cf->algo.init_on(&cf->radio, app_config_from(cf->params), &cf->drone, &sim_clock_us, &cf->tdoa);
     cf->radio.set_event_sink([this, cf](const uwb::RadioEvent& ev) { deck_wait(cf, cf->algo.on_radio_event(ev)); });
     cf->drone.start();
     deck_wait(cf, 1);
@@ -446,6 +454,103 @@ TEST(AppGlueTest, AnMdsTakeoffGateIsBoundedOnTheAnchorsThatConverged) {
   o = u.step(n);
   ASSERT_NE(o.say, nullptr);
   EXPECT_NE(std::string(o.say).find("60 s"), std::string::npos);
+}
+
+// The ranging modes behind landloc.rangingMode (issue 14) flown through the port's glue: four
+// hand-placed ADs (ideal landing: serve=1, the announced position from the parameters) serve in
+// the mode's role, two MDs wait for the anchors, fly to their waypoint and land, localized by
+// TDMA ranges (0), broadcast DS-TWR ranges (1) or beacon TDoAs (2).
+class RangingModeMissionTest : public ::testing::TestWithParam<uint8_t> {};
+
+TEST_P(RangingModeMissionTest, HandPlacedAdsServeInTheModeAndMdsFlyWithBoundedError) {
+  const uint8_t mode = GetParam();
+  Swarm swarm(5);
+  std::vector<SimCrazyflie*> ads, mds;
+  for (int i = 3; i >= 0; --i) {
+    landloc_params_t p = ad_params(static_cast<uint8_t>(i));
+    p.system = 0;
+    p.serve = 1;
+    p.posSrc = 1;
+    p.z = 0.0f;
+    p.rangingMode = mode;
+    sim::DroneConfig c = ad_drone(i);
+    c.start_position = {p.x, p.y, 0.0};
+    ads.insert(ads.begin(), &swarm.add(c, p, 3.0 * (i - 1.5)));
+  }
+  landloc_params_t m0 = md_params(0, 0.5f, 0.3f), m1 = md_params(1, -0.4f, -0.5f);
+  m0.rangingMode = m1.rangingMode = mode;
+  mds.push_back(&swarm.add(md_drone(0), m0, 4.0));
+  mds.push_back(&swarm.add(md_drone(1), m1, -6.0));
+  swarm.run_until(25.0);
+  for (int i = 0; i < 4; ++i) {
+    SCOPED_TRACE("AD" + std::to_string(i));
+    const SimCrazyflie& ad = *ads[i];
+    EXPECT_TRUE(ad.algo.serving());
+    EXPECT_EQ(ad.log.serving, 1);
+    EXPECT_EQ(ad.algo.beacon_role() != nullptr, mode == 2);
+    EXPECT_EQ(ad.algo.broadcast_responder() != nullptr, mode == 1);
+    if (mode == 2) {
+      EXPECT_GT(ad.algo.beacon_role()->counters().beacons_sent, 1000u);
+    }
+    if (mode == 1) {
+      EXPECT_GT(ad.algo.broadcast_responder()->counters().responses_sent, 1000u);
+    }
+  }
+  for (const SimCrazyflie* md : mds) {
+    SCOPED_TRACE("MD" + std::to_string(md->params.id));
+    EXPECT_TRUE(md->took_off);
+    EXPECT_GT(md->log.ranges, 200u);  // ranges or TDoAs handed to the estimator
+    if (mode == 2) {
+      ASSERT_NE(md->algo.listener_role(), nullptr);
+      EXPECT_GT(md->algo.tdoas(), 1000u);
+      EXPECT_EQ(md->algo.ranges_ok(), 0u);  // it never transmits
+    }
+    if (mode == 1) {
+      ASSERT_NE(md->algo.broadcast_initiator(), nullptr);
+      EXPECT_GT(md->algo.broadcast_initiator()->counters().ranges, 1000u);
+      EXPECT_LT(md->algo.broadcast_initiator()->counters().tx_refused, 50u);
+    }
+    ASSERT_GT(md->samples, 100);
+    const double rmse = std::sqrt(md->sum_sq_error / md->samples);
+    std::printf("mode %u MD%u: %d samples airborne, xy error RMSE %.3f m, max %.3f m\n", mode, md->params.id, md->samples, rmse,
+                md->max_error_m);
+    EXPECT_LT(rmse, 0.3) << "max " << md->max_error_m;
+    EXPECT_LT(md->max_error_m, 0.8);
+    const Eigen::Vector3d truth = md->drone.body().state().position_m;
+    EXPECT_LT(truth.z(), 0.05);  // landed at the end of its flight
+    EXPECT_LT((truth.head<2>() - Eigen::Vector2d(md->params.x, md->params.y)).norm(), 0.6);
+  }
+  EXPECT_EQ(console_text().find("LANDLOC"), std::string::npos) << console_text();
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, RangingModeMissionTest, ::testing::Values(uint8_t{0}, uint8_t{1}, uint8_t{2}),
+                         [](const ::testing::TestParamInfo<uint8_t>& i) {
+                           return std::string(i.param == 0 ? "tdma_twr" : i.param == 1 ? "broadcast_twr" : "tdoa");
+                         });
+
+TEST(AppGlueTest, AnUnknownRangingModeOrABroadcastMdOutsideTheRoundsIsSaid) {
+  landloc_params_t p = fake::default_params();
+  p.rangingMode = 3;
+  EXPECT_EQ(app_config_from(p).ranging, RangingMode::TdmaTwr);
+  const char* out[kMaxRefusals];
+  int n = config_refusals(p, out);
+  ASSERT_EQ(n, 1);
+  EXPECT_NE(std::string(out[0]).find("rangingMode"), std::string::npos);
+  p.rangingMode = 1;
+  p.role = 0;
+  p.mds = 2;
+  p.firstMd = 10;
+  p.id = 12;  // MD2 of 2: no round of its own
+  EXPECT_EQ(app_config_from(p).ranging, RangingMode::TdmaTwr);
+  n = config_refusals(p, out);
+  ASSERT_EQ(n, 1);
+  EXPECT_NE(std::string(out[0]).find("broadcast-twr"), std::string::npos);
+  p.id = 11;
+  EXPECT_EQ(app_config_from(p).ranging, RangingMode::BroadcastTwr);
+  EXPECT_EQ(config_refusals(p, out), 0);
+  p.rangingMode = 2;
+  EXPECT_EQ(app_config_from(p).ranging, RangingMode::Tdoa);
+  EXPECT_STREQ(to_string(RangingMode::Tdoa), "tdoa");
 }
 
 }  // namespace

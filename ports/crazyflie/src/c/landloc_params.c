@@ -20,7 +20,7 @@ landloc_params_t landlocParams = {
     .fly = 0,
     .serve = 0,
     .posSrc = 0,
-    .reserved = 0,
+    .rangingMode = 0,
     .slotUs = 3000,
     .antDelay = 16436,
     .x = 0.0f,
@@ -65,6 +65,7 @@ PARAM_ADD(PARAM_UINT8, firstMd, &landlocParams.firstMd)
 PARAM_ADD(PARAM_UINT8, fly, &landlocParams.fly)
 PARAM_ADD(PARAM_UINT8, serve, &landlocParams.serve)
 PARAM_ADD(PARAM_UINT8, posSrc, &landlocParams.posSrc)
+PARAM_ADD(PARAM_UINT8, rangingMode, &landlocParams.rangingMode)
 PARAM_ADD(PARAM_UINT16, slotUs, &landlocParams.slotUs)
 PARAM_ADD(PARAM_UINT16, antDelay, &landlocParams.antDelay)
 PARAM_ADD(PARAM_FLOAT, x, &landlocParams.x)

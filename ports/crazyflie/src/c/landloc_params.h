@@ -22,7 +22,7 @@ typedef struct {
   uint8_t fly;       /* 0 -> 1: fly the role's flight; 1 -> 0 in flight: land now */
   uint8_t serve;     /* AD on the ground: 1 serves the MDs now (hand-placed anchor) */
   uint8_t posSrc;    /* AD: position announced in the polls, 0 the estimator, 1 params x, y, z */
-  uint8_t reserved;
+  uint8_t rangingMode; /* 0 tdma-twr (the paper's), 1 broadcast-twr, 2 tdoa (ADs beacon, MDs listen); issue 14 */
   uint16_t slotUs;   /* TDMA slot (us), paper: 3000 */
   uint16_t antDelay; /* antenna delay in DW1000 ticks, applied to TX and RX */
   float x;           /* flight target (x, y): an AD's landing point, an MD's waypoint */

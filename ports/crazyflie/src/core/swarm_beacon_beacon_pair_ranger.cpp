@@ -1,0 +1,3 @@
+// SPDX-License-Identifier: MIT
+// Compiles core/swarm/beacon/beacon_pair_ranger.cpp into the firmware build (Kbuild cannot list objects outside the app).
+#include "core/swarm/beacon/beacon_pair_ranger.cpp"
