@@ -10,6 +10,9 @@
 #include "core/estimation/ekf/mm_tof.hpp"
 
 namespace landloc::est {
+namespace {
+constexpr AnchorStatus kNoAnchorStatus{};  // constant-initialised: no guard, no static constructor
+}  // namespace
 
 Estimator::Estimator(const EstimatorConfig& config)
     : config_(config), ekf_(config.noise, config.motion) {
@@ -39,6 +42,9 @@ void Estimator::restart_clock() {
   imu_count_ = 0;
   clock_started_ = false;
   for (auto& s : status_) s = SourceStatus{};
+  for (auto& a : anchor_status_) a = AnchorStatus{};
+  range_rejection_rate_ = 0.0f;
+  ranges_since_reset_ = 0;
   twr_outliers_.reset();
   tdoa_outliers_.reset();
 }
@@ -100,9 +106,54 @@ FuseResult Estimator::add_scalar(Source source, const ScalarMeasurement& m, uint
   return ekf_.fuse(m, gate(source), &status_[static_cast<int>(source)], t_us);
 }
 
+const AnchorStatus& Estimator::anchor_status(int anchor_id) const {
+  return anchor_id >= 0 && anchor_id < kMaxStatusAnchors ? anchor_status_[anchor_id] : kNoAnchorStatus;
+}
+
+void Estimator::record_anchor(FuseResult r, const SourceStatus& s, float gate, int id_a, int id_b) {
+  if (r == FuseResult::Invalid) return;
+  const float y = s.innovation, S = s.innovation_variance;
+  const float nis = S > 0.0f ? y * y / S : 0.0f;
+  const float ratio = gate > 0.0f ? nis / gate : 0.0f;
+  for (const int id : {id_a, id_b}) {
+    if (id < 0 || id >= kMaxStatusAnchors) continue;
+    AnchorStatus& a = anchor_status_[id];
+    ++a.innovations;
+    a.sum_innovation_sq += y * y;
+    a.sum_normalised_sq += nis;
+    a.max_test_ratio = std::fmax(a.max_test_ratio, ratio);
+    a.last_innovation = y;
+    if (r == FuseResult::Fused) {
+      ++a.fused_count;
+    } else {
+      ++a.rejected_count;
+    }
+  }
+}
+
+void Estimator::record_anchor_rejection(int id_a, int id_b) {
+  for (const int id : {id_a, id_b}) {
+    if (id >= 0 && id < kMaxStatusAnchors) ++anchor_status_[id].rejected_count;
+  }
+}
+
+void Estimator::count_range_outcome(FuseResult r) {
+  if (config_.range_reset_window == 0 || r == FuseResult::Invalid) return;
+  const float w = 1.0f / static_cast<float>(config_.range_reset_window);
+  range_rejection_rate_ += w * ((r == FuseResult::Rejected ? 1.0f : 0.0f) - range_rejection_rate_);
+  ++ranges_since_reset_;
+  if (range_rejection_rate_ > config_.range_reset_fraction && ranges_since_reset_ >= config_.range_reset_window) {
+    ekf_.inflate_position(config_.reacquire_std_m);
+    range_rejection_rate_ = 0.0f;
+    ranges_since_reset_ = 0;
+    ++position_resets_;
+  }
+}
+
 FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
   if (config_.twr_outlier_history && !twr_outliers_.accept(m.anchor_id, m.distance_m)) {
     ++status_[static_cast<int>(Source::Range)].rejected_count;
+    record_anchor_rejection(m.anchor_id, -1);
     return FuseResult::Rejected;
   }
   if (config_.predict_before_update) flush_imu();
@@ -115,17 +166,12 @@ FuseResult Estimator::add_range(const RangeMeasurement& m, uint32_t t_us) {
     const float curvature = (P(kPx, kPx) + P(kPy, kPy) + P(kPz, kPz)) / (2.0f * s.predicted);
     s.variance += curvature * curvature;
   }
-  const FuseResult r = add_scalar(Source::Range, with_range_bias(s, ekf_, m.anchor_id, -1), t_us);
-  if (r == FuseResult::Rejected) {
-    if (config_.range_rejections_before_reset > 0 &&
-        ++range_rejections_in_a_row_ >= config_.range_rejections_before_reset) {
-      ekf_.inflate_position(config_.reacquire_std_m);
-      range_rejections_in_a_row_ = 0;
-      ++position_resets_;
-    }
-  } else if (r == FuseResult::Fused) {
-    range_rejections_in_a_row_ = 0;
-  }
+  // Gated on the raw innovation, then Huber-weighted (Ekf::fuse), as TDoA.
+  SourceStatus& st = status_[static_cast<int>(Source::Range)];
+  const FuseResult r =
+      ekf_.fuse(with_range_bias(s, ekf_, m.anchor_id, -1), config_.range_gate, &st, t_us, config_.range_huber_k);
+  record_anchor(r, st, config_.range_gate, m.anchor_id, -1);
+  count_range_outcome(r);
   return r;
 }
 
@@ -136,9 +182,13 @@ FuseResult Estimator::add_tdoa(const TdoaMeasurement& m, uint32_t t_us) {
   if (config_.tdoa_outlier_integrator && s.valid &&
       !tdoa_outliers_.accept(m, s.observation - s.predicted, t_us / 1000u)) {
     ++status_[static_cast<int>(Source::Tdoa)].rejected_count;
+    record_anchor_rejection(m.id0, m.id1);
     return FuseResult::Rejected;
   }
-  return ekf_.fuse(s, config_.tdoa_gate, &status_[static_cast<int>(Source::Tdoa)], t_us, config_.tdoa_huber_k);
+  SourceStatus& st = status_[static_cast<int>(Source::Tdoa)];
+  const FuseResult r = ekf_.fuse(s, config_.tdoa_gate, &st, t_us, config_.tdoa_huber_k);
+  record_anchor(r, st, config_.tdoa_gate, m.id0, m.id1);
+  return r;
 }
 
 FuseResult Estimator::add_tof(const TofMeasurement& m, uint32_t t_us) {

@@ -4,6 +4,7 @@
 // source. Control (when to fuse) lives here; maths in ekf_core; models in mm_*.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "core/estimation/ekf/ekf_core.hpp"
@@ -15,6 +16,24 @@ namespace landloc::est {
 
 enum class Source : uint8_t { Range = 0, Flow, Tof, Tdoa, AtRest };
 inline constexpr int kSourceCount = 5;
+
+// The UWB status per anchor id (0 … kMaxStatusAnchors − 1), PX4 ekf2's per-aiding-source status
+// made per anchor so that one bad anchor (NLOS, a wrong survey row) shows by its id: a TWR range
+// counts for its anchor, a TDoA for both of its anchors. Innovations are counted whether fused or
+// rejected; an outlier rule in front of the filter (twr_outlier_history, tdoa_outlier_integrator)
+// counts as a rejection without an innovation.
+inline constexpr int kMaxStatusAnchors = 16;
+struct AnchorStatus {
+  uint32_t fused_count = 0;
+  uint32_t rejected_count = 0;        // by the gate or the outlier rule
+  uint32_t innovations = 0;           // measurements whose innovation was computed
+  float sum_innovation_sq = 0.0f;     // Σ y², m²
+  float sum_normalised_sq = 0.0f;     // Σ y² / S (≈ 1 per measurement for a consistent filter)
+  float max_test_ratio = 0.0f;        // y² / (S · gate); > 1 was rejected (0 without a gate)
+  float last_innovation = 0.0f;
+  float innovation_rms_m() const { return innovations > 0 ? std::sqrt(sum_innovation_sq / static_cast<float>(innovations)) : 0.0f; }
+  float mean_normalised_sq() const { return innovations > 0 ? sum_normalised_sq / static_cast<float>(innovations) : 0.0f; }
+};
 
 // Optional bias states (ekf_core.hpp extra states), off by default: with both off the filter has
 // the stock nine states and costs what they cost.
@@ -56,11 +75,24 @@ struct EstimatorConfig {
   float flow_gate = 100.0f;
   float tof_gate = 100.0f;
   float tdoa_gate = 16.0f;
+  // Huber down-weighting (Ekf::fuse) of what passes the gate: beyond k standard deviations of the
+  // innovation a measurement pulls linearly, not quadratically (the heavy tails of NLOS and
+  // multipath; TDoA: 15–19 % of the LPS samples > 0.5 m off, data/README §7). 0: off. TWR is off
+  // here, the simulated drones' configuration: the simulated channel's TWR error is Gaussian at its
+  // core (MILUV, data/README §7), and k = 1.0 costs its efficiency (`landloc reproduce`: automatic
+  // landing 14.5 / 14.0 → 14.7 / 14.4 cm). Replay of real LPS logs turns it on (eval/log_replay.hpp).
   float tdoa_huber_k = 1.5f;
-  // After this many range rejections in a row the position is taken as lost: its variance is
-  // raised back to `reacquire_std_m` so the ranges can pull it back (PX4 ekf2 resets an aiding
-  // source whose innovations keep failing; a gated filter otherwise stays wrong for ever).
-  uint32_t range_rejections_before_reset = 40;  // 0: never
+  float range_huber_k = 0.0f;
+  // Re-acquisition: when most of the recent ranges fail the gate the position is taken as lost and
+  // its variance raised back to `reacquire_std_m`, so the ranges can pull it back (PX4 ekf2 resets
+  // an aiding source whose innovations keep failing; a gated filter otherwise stays wrong for
+  // ever). "Most": a running rejection fraction (an exponential average with weight
+  // 1/`range_reset_window`, i.e. over about that many ranges) above `range_reset_fraction`, and at
+  // least `range_reset_window` ranges since the last reset. Counting rejections *in a row* misses
+  // the common case: a filter held a metre off still fuses the ranges whose direction is across its
+  // error, each restarting the count (a simulated MD was held 1.25 m off on the ground for 6 s).
+  uint32_t range_reset_window = 16;  // 0: never
+  float range_reset_fraction = 0.5f;
   // Add the curvature of ‖p − a‖ over the position uncertainty to a range's noise (add_range).
   // The stock estimator does not (false).
   bool range_curvature_noise = true;
@@ -117,6 +149,8 @@ class Estimator {
   Eigen::Vector3f accel_bias() const { return ekf_.accel_bias(); }
   float range_bias(int anchor_id) const;
   const SourceStatus& status(Source s) const { return status_[static_cast<int>(s)]; }
+  // Per anchor id (AnchorStatus); an id ≥ kMaxStatusAnchors has none (an all-zero record).
+  const AnchorStatus& anchor_status(int anchor_id) const;
   const EstimatorConfig& config() const { return config_; }
   uint32_t predictions() const { return predictions_; }
   uint32_t position_resets() const { return position_resets_; }
@@ -126,6 +160,10 @@ class Estimator {
   void restart_clock();
   void flush_imu();
   void enable_bias_states();
+  void count_range_outcome(FuseResult r);
+  // After a fuse() of source `s`: the innovation it computed, for these anchors (−1: none).
+  void record_anchor(FuseResult r, const SourceStatus& s, float gate, int id_a, int id_b);
+  void record_anchor_rejection(int id_a, int id_b);
 
   EstimatorConfig config_;
   bool flying_ = false;
@@ -139,7 +177,9 @@ class Estimator {
   uint32_t last_imu_us_ = 0;
   bool clock_started_ = false;
   uint32_t predictions_ = 0;
-  uint32_t range_rejections_in_a_row_ = 0;
+  float range_rejection_rate_ = 0.0f;
+  uint32_t ranges_since_reset_ = 0;
+  AnchorStatus anchor_status_[kMaxStatusAnchors] = {};
   uint32_t position_resets_ = 0;
   TwrOutlierFilter twr_outliers_;
   TdoaOutlierFilter tdoa_outliers_;

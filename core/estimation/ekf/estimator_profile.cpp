@@ -31,7 +31,8 @@ EstimatorConfig stock_config(bool general_purpose) {
   c.tdoa_gate = 0.0f;
   c.tdoa_huber_k = 0.0f;
   c.range_curvature_noise = false;
-  c.range_rejections_before_reset = 0;
+  c.range_huber_k = 0.0f;
+  c.range_reset_window = 0;
   c.twr_outlier_history = true;
   c.tdoa_outlier_integrator = true;
   return c;

@@ -216,5 +216,66 @@ TEST(EkfBias, InjectedOffsetsAreRecovered) {
   EXPECT_LT((e.state().position - position(90.0f)).norm(), 0.1f);
 }
 
+// The same circle with TDoA (8 LPS-like anchors, each anchor paired with its next and the one after,
+// 200 Hz) carrying a known bias per anchor: a pair A→B sees b_B − b_A, so only the biases about
+// their mean are observable; those converge within 3 cm.
+TEST(EkfBias, InjectedTdoaAnchorBiasesAreRecoveredAboutTheirMean) {
+  const Eigen::Vector3f anchors[8] = {{-3.0f, -4.0f, 0.2f}, {-3.2f, 3.8f, 2.9f}, {3.7f, 3.7f, 0.2f}, {4.1f, -4.3f, 3.2f},
+                                      {-3.0f, -4.4f, 3.0f}, {3.9f, -3.8f, 0.2f}, {4.1f, 3.9f, 3.1f},  {-3.2f, 3.3f, 0.2f}};
+  const float bias[8] = {0.12f, -0.05f, 0.20f, 0.00f, -0.15f, 0.06f, -0.10f, 0.03f};
+  EstimatorConfig c;
+  c.motion.ground_attitude_reversion = 0.0f;
+  c.bias.range = true;
+  Estimator e(c);
+  const float radius = 1.5f, height = 1.0f, omega = 2.0f * 3.14159265f / 10.0f;
+  const auto position = [&](float t) {
+    return Eigen::Vector3f(radius * std::cos(omega * t), radius * std::sin(omega * t), height);
+  };
+  e.reset_known(position(0.0f), 0.0f, 0.05f);
+  NavState x0 = e.ekf().state();
+  x0.velocity = {0.0f, radius * omega, 0.0f};
+  e.ekf().set_state(x0);
+  std::mt19937 rng(11);
+  std::normal_distribution<float> noise(0.0f, 0.05f);
+  int pair = 0;
+  for (uint32_t t_us = 1000; t_us <= 90000000u; t_us += 1000) {
+    const float t = static_cast<float>(t_us) * 1e-6f;
+    ImuSample imu;
+    const Eigen::Vector3f a = -omega * omega * (position(t) - Eigen::Vector3f(0, 0, height));
+    for (int k = 0; k < 3; ++k) imu.accel_mps2[k] = a[k] + (k == 2 ? kGravityMps2 : 0.0f);
+    e.add_imu(imu, t_us);
+    if (t_us % 5000 == 0) {
+      const int i0 = pair % 8, i1 = (i0 + 1 + pair / 8 % 2) % 8;
+      pair = (pair + 1) % 16;
+      TdoaMeasurement m;
+      for (int i = 0; i < 3; ++i) {
+        m.anchor0_m[i] = anchors[i0][i];
+        m.anchor1_m[i] = anchors[i1][i];
+      }
+      m.id0 = static_cast<uint8_t>(i0);
+      m.id1 = static_cast<uint8_t>(i1);
+      m.distance_diff_m = (position(t) - anchors[i1]).norm() - (position(t) - anchors[i0]).norm() + bias[i1] - bias[i0] + noise(rng);
+      m.std_m = 0.05f;
+      e.add_tdoa(m, t_us);
+    }
+    if (t_us % 40000 == 0) {
+      TofMeasurement m;
+      m.distance_m = height;
+      m.std_m = 0.005f;
+      e.add_tof(m, t_us);
+    }
+  }
+  float true_mean = 0.0f, est_mean = 0.0f;
+  for (int k = 0; k < 8; ++k) {
+    true_mean += bias[k] / 8;
+    est_mean += e.range_bias(k) / 8;
+  }
+  float worst = 0.0f;
+  for (int k = 0; k < 8; ++k) worst = std::fmax(worst, std::abs((e.range_bias(k) - est_mean) - (bias[k] - true_mean)));
+  RecordProperty("worst_tdoa_bias_error_m", std::to_string(worst));
+  for (int k = 0; k < 8; ++k) EXPECT_NEAR(e.range_bias(k) - est_mean, bias[k] - true_mean, 0.03f) << "anchor " << k;
+  EXPECT_LT((e.state().position - position(90.0f)).norm(), 0.1f);
+}
+
 }  // namespace
 }  // namespace landloc::est

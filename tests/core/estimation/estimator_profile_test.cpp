@@ -49,7 +49,8 @@ TEST(EstimatorProfile, StockProfilesCarryTheFirmwareValues) {
     EXPECT_EQ(s.estimator.range_gate, 0.0f);
     EXPECT_EQ(s.estimator.tdoa_gate, 0.0f);
     EXPECT_EQ(s.estimator.tdoa_huber_k, 0.0f);
-    EXPECT_EQ(s.estimator.range_rejections_before_reset, 0u);
+    EXPECT_EQ(s.estimator.range_reset_window, 0u);
+    EXPECT_EQ(s.estimator.range_huber_k, 0.0f);
     EXPECT_FALSE(s.estimator.range_curvature_noise);
     EXPECT_TRUE(s.estimator.twr_outlier_history);
     EXPECT_TRUE(s.estimator.tdoa_outlier_integrator);
