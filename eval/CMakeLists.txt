@@ -13,6 +13,7 @@ add_library(landloc_eval STATIC
   log_replay.cpp
   log_flying_state.cpp
   range_residuals.cpp
+  replay_holdout.cpp
   dead_reckoning.cpp
   flow_residuals.cpp
   heading_drift.cpp

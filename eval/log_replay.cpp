@@ -71,11 +71,16 @@ bool load_anchors_csv(const std::string& path, std::map<int, Eigen::Vector3d>* o
 void ReplayConfig::use_profile(est::EstimatorProfile p) {
   const est::EstimatorSettings s = est::make_estimator_settings(p);
   profile = p;
-  estimator = s.estimator;
+  estimator = p == est::EstimatorProfile::Landloc ? replay_estimator_config() : s.estimator;
   if (s.measurements.range_std_m > 0.0f) range_std_m = s.measurements.range_std_m;
   if (s.measurements.tdoa_std_m > 0.0f) tdoa_std_m = s.measurements.tdoa_std_m;
   if (s.measurements.flow_std_px > 0.0f) flow_std_px = s.measurements.flow_std_px;
   if (s.measurements.tdoa_min_tof_height_m >= 0.0f) tdoa_min_height_m = s.measurements.tdoa_min_tof_height_m;
+  if (p != est::EstimatorProfile::Landloc) {
+    // The stock firmware fuses the ToF reading and the TWR distance as they come.
+    tof_from_tag = false;
+    twr_offset_m = 0.0f;
+  }
 }
 
 ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
@@ -197,6 +202,15 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
   const double flow_median_gap_s = flow ? median_flow_gap_s(*flow) : 0.0;
   double tof_height_m = 0.0;
   double sq = 0, sq_xy = 0, sq_z = 0;
+  std::map<int, std::pair<double, size_t>> fused_sq;  // anchor id → Σ innovation², count
+  const auto count_fused = [&](est::Source src, int id_a, int id_b) {
+    const double y = e.status(src).innovation;
+    for (const int id : {id_a, id_b}) {
+      if (id < 0) continue;
+      fused_sq[id].first += y * y;
+      ++fused_sq[id].second;
+    }
+  };
   for (const Item& it : items) {
     const double t_log_s = static_cast<double>(it.t - t0) * 1e-6;
     if (t_log_s < cfg.from_s) continue;
@@ -238,7 +252,7 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
         m.std_m = est::stock_tof_std_m(m.distance_m);  // REFERENCE §4
         // The estimate is the tag antenna, tag_offset_m.z above the body origin along body z: the
         // same reading measured from there is longer by that much (along the ToF's axis).
-        if (cfg.tof_from_tag) m.distance_m += static_cast<float>(cfg.tag_offset_m.z());
+        if (cfg.tof_from_tag) m.distance_m += static_cast<float>(cfg.tag_offset_m.z() + cfg.tof_below_origin_m);
         e.add_tof(m, t_us);
         break;
       }
@@ -248,10 +262,10 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
         if (!initialised || !cfg.use_uwb || a == cfg.anchors.end()) break;
         est::RangeMeasurement m;
         for (int k = 0; k < 3; ++k) m.anchor_m[k] = static_cast<float>(a->second[k]);
-        m.distance_m = static_cast<float>(v(1));
+        m.distance_m = static_cast<float>(v(1)) - cfg.twr_offset_m;
         m.std_m = cfg.range_std_m;
         m.anchor_id = static_cast<uint8_t>(a->first);
-        e.add_range(m, t_us);
+        if (e.add_range(m, t_us) == est::FuseResult::Fused) count_fused(est::Source::Range, a->first, -1);
         break;
       }
       case kTdoa: {
@@ -269,7 +283,7 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
         m.id0 = static_cast<uint8_t>(a0->first);  // the range-bias states need the anchors' ids
         m.id1 = static_cast<uint8_t>(a1->first);
         m.std_m = cfg.tdoa_std_m;
-        e.add_tdoa(m, t_us);
+        if (e.add_tdoa(m, t_us) == est::FuseResult::Fused) count_fused(est::Source::Tdoa, a0->first, a1->first);
         break;
       }
       case kFlying: e.set_flying(v(0) != 0.0); break;
@@ -309,9 +323,26 @@ ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& cfg) {
     r.rmse_z_m = std::sqrt(sq_z / n);
   }
   r.accel_bias_mps2 = e.accel_bias().cast<double>();
-  if (cfg.estimator.bias.range) {
-    for (const auto& [id, p] : cfg.anchors) {
-      if (id >= 0 && id < est::kMaxBiasAnchors) r.range_bias_m[id] = e.range_bias(id);
+  std::vector<int> used;
+  if (has_tdoa) {
+    for (const auto* c : {col(tdoa, "idA"), col(tdoa, "idB")}) {
+      for (double id : *c) used.push_back(static_cast<int>(id));
+    }
+  } else {
+    for (double id : *col(dist, "id")) used.push_back(static_cast<int>(id));
+  }
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  for (int id : used) {
+    if (cfg.anchors.count(id) == 0) continue;
+    r.anchor_status[id] = e.anchor_status(id);
+    const auto f = fused_sq.find(id);
+    if (f != fused_sq.end() && f->second.second > 0) {
+      r.fused_innovation_rms_m[id] = std::sqrt(f->second.first / static_cast<double>(f->second.second));
+    }
+    // The bias of the logged range: the fixed TWR correction plus the state (TDoA: the state).
+    if (cfg.estimator.bias.range && id >= 0 && id < est::kMaxBiasAnchors) {
+      r.range_bias_m[id] = e.range_bias(id) + (has_tdoa ? 0.0 : cfg.twr_offset_m);
     }
   }
   for (int s = 0; s < est::kSourceCount; ++s) {

@@ -31,6 +31,14 @@ inline constexpr float kLpsTwrOffsetM = -0.26f;
 double flow_record_interval_s(double gap_s, double median_gap_s);
 double median_flow_gap_s(const io::EventLog& flow);
 
+inline constexpr float kReplayHuberK = 1.0f;
+inline est::EstimatorConfig replay_estimator_config() {
+  est::EstimatorConfig c;
+  c.tdoa_huber_k = kReplayHuberK;
+  c.range_huber_k = kReplayHuberK;
+  return c;
+}
+
 struct ReplayConfig {
   std::map<int, Eigen::Vector3d> anchors;  // id → position (m), e.g. from util/surveys/anchors_*.csv
   // Tag antenna relative to the body origin, body frame (shared/data/README §2: UTIL's ESKF value).
@@ -53,8 +61,16 @@ struct ReplayConfig {
   double from_s = 0.0;
   double to_s = 1e300;
   // The ToF reads from the deck below the body origin, the estimate is the tag antenna 0.09 m above
-  // it: add the tag's lever arm to each reading (off: the reading is taken as the tag's height).
-  bool tof_from_tag = false;
+  // it: add the tag's lever arm to each reading (false: the reading is taken as the tag's height,
+  // as the stock firmware takes it; z RMSE 0.13 m instead of 0.04 m on the UTIL flights).
+  bool tof_from_tag = true;
+  // Where the ToF measures from, below the body origin along body z (with tof_from_tag the lever arm
+  // is this plus tag_offset_m.z).
+  double tof_below_origin_m = 0.0;
+  // The LPS TWR offset (kLpsTwrOffsetM, from the static-LOS anchor pairs, not from these logs):
+  // each TWR distance is corrected by −twr_offset_m before it is fused (0: as logged, as the
+  // stock firmware fuses it). With the range-bias states on, they estimate what remains.
+  float twr_offset_m = kLpsTwrOffsetM;
   float range_std_m = 0.25f;  // REFERENCE §4 stock TWR σ
   // TDoA σ: the logs' robust σ, 0.29 m (shared/data/README §7); the stock 0.15 m rejects far
   // more of the heavy tail (measured on 0425-traj13: 1 166 vs 568 rejections, xy 0.168 vs 0.162 m).
@@ -66,7 +82,10 @@ struct ReplayConfig {
   // The log ranges to an anchor id that `anchors` lacks: an error naming the ids (false), or drop
   // those measurements and count them (true: ReplayResult::dropped_unknown_anchor).
   bool drop_unknown_anchors = false;
-  est::EstimatorConfig estimator{};
+  // The simulated drones' estimator configuration (est::EstimatorConfig{}) except the Huber k of
+  // TWR and TDoA: kReplayHuberK, chosen by leave-one-log-out on the UTIL logs (`landloc holdout`,
+  // README "Replay"); the real LPS ranges have the heavy tails the simulated channel lacks.
+  est::EstimatorConfig estimator = replay_estimator_config();
   // Which motion model runs when (est::Estimator::set_flying):
   // - FromLog: the drone's own flying state where the log carries it (the simulator's logs: event
   //   "supervisor", sys.isFlying), else flying throughout: the thrust-axis model, the default for
@@ -112,6 +131,11 @@ struct ReplayResult {
   // The estimator's bias states at the end of the log (est::BiasStateConfig; 0 when off).
   Eigen::Vector3d accel_bias_mps2 = Eigen::Vector3d::Zero();
   std::map<int, double> range_bias_m;  // anchor id → bias, for the anchors the log used
+  // The estimator's per-anchor status (est::AnchorStatus), for every anchor id the log used.
+  std::map<int, est::AnchorStatus> anchor_status;
+  // Per anchor id: the RMS innovation of the measurements that were fused (the status above counts
+  // the gross ones the gate rejects too: tens of metres in TDoA3, which hide a merely bad anchor).
+  std::map<int, double> fused_innovation_rms_m;
 };
 
 ReplayResult replay_log(const io::UsdLog& log, const ReplayConfig& config);

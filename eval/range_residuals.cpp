@@ -98,7 +98,7 @@ ResidualSeries range_residuals(const io::UsdLog& log, const std::map<int, Eigen:
     per_key[s.key].push_back(s.r_m);
     out.samples.push_back(s);
   }
-  std::map<int, double> med;
+  std::map<int, double>& med = out.key_median_m;
   for (auto& [k, v] : per_key) med[k] = median(v);
   double speed_sum = 0;
   for (auto& s : out.samples) {
@@ -140,6 +140,40 @@ std::vector<CorrelationPoint> residual_autocorrelation(const ResidualSeries& ser
     out.push_back(p);
   }
   return out;
+}
+
+std::map<int, double> anchor_biases_from_mocap(const ResidualSeries& series) {
+  if (series.mode != "tdoa") return series.key_median_m;
+  // Normal equations of min Σ_pairs (b_B − b_A − m_AB)² + (Σ b)², which pins the free common offset
+  // at Σ b = 0; solved by Gauss–Seidel (a handful of anchors, a well-conditioned Laplacian + 11ᵀ).
+  std::map<int, double> b;
+  for (const auto& [key, m] : series.key_median_m) {
+    b[key / 256] = 0.0;
+    b[key % 256] = 0.0;
+  }
+  for (int iter = 0; iter < 500; ++iter) {
+    double sum = 0.0;
+    for (const auto& [id, v] : b) sum += v;
+    for (auto& [id, v] : b) {
+      double rhs = -(sum - v);  // from (Σ b)²: ∂/∂b_id gives Σ b
+      double diag = 1.0;
+      for (const auto& [key, m] : series.key_median_m) {
+        const int a = key / 256, c = key % 256;
+        if (a == c) continue;
+        if (c == id) {
+          rhs += b[a] + m;
+          diag += 1.0;
+        } else if (a == id) {
+          rhs += b[c] - m;
+          diag += 1.0;
+        }
+      }
+      const double next = rhs / diag;
+      sum += next - v;
+      v = next;
+    }
+  }
+  return b;
 }
 
 double robust_sigma(const ResidualSeries& series, double clip_m) {

@@ -27,7 +27,14 @@ struct ResidualSeries {
   std::string mode;   // "tdoa" or "twr"
   std::vector<ResidualSample> samples;  // airborne ones (pose z > min_z), time order
   double mean_speed_mps = 0;            // mean tag speed over them
+  std::map<int, double> key_median_m;   // each key's median raw residual (what `samples` has removed)
 };
+
+// The per-anchor range biases the mocap gives, for comparison with an estimator's bias states:
+// TWR, each anchor's median residual; TDoA (a pair A→B sees b_B − b_A), the least-squares b over
+// the pair medians with Σ b = 0 (a common offset cancels in every TDoA, so only differences are
+// defined: compare with estimates that have their mean removed too).
+std::map<int, double> anchor_biases_from_mocap(const ResidualSeries& series);
 
 // Residuals against the mocap pose nearest in time (within 10 ms), tag antenna at
 // pose + R·tag_offset; samples below min_z (on the ground) are left out.

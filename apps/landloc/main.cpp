@@ -19,11 +19,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
 #include "apps/landloc/experiment.hpp"
 #include "apps/landloc/faults_command.hpp"
+#include "apps/landloc/holdout_command.hpp"
 #include "apps/landloc/rates_command.hpp"
 #include "apps/landloc/sweep_command.hpp"
 #include "apps/landloc/merge_command.hpp"
@@ -32,6 +34,7 @@
 #include "apps/landloc/output_files.hpp"
 #include "apps/landloc/view/view_command.hpp"
 #include "eval/log_replay.hpp"
+#include "eval/range_residuals.hpp"
 #include "io/sim_log/sim_usd_log.hpp"
 #include "io/usd_log_reader.hpp"
 #include "io/usd_log_writer.hpp"
@@ -81,16 +84,51 @@ int run_command(const std::string& scenario_path, const std::string& out_dir, bo
   return 0;
 }
 
+// Per anchor the log used: the estimator's status (PX4-style: innovation RMS, mean normalised
+// innovation², largest test ratio, fused / rejected), the bias the mocap gives (eval/range_residuals:
+// TWR, the median residual of the logged range; TDoA, per-anchor values from the pair medians with
+// their mean removed) and, with --range-bias, the estimated one on the same footing.
+nlohmann::json per_anchor_json(const io::UsdLog& log, const eval::ReplayConfig& cfg, const eval::ReplayResult& r) {
+  eval::ResidualSeries series = eval::range_residuals(log, cfg.anchors, cfg.tag_offset_m, cfg.airborne_min_z_m);
+  if (series.error.empty() && series.samples.empty()) {  // never airborne (a static log): every sample
+    series = eval::range_residuals(log, cfg.anchors, cfg.tag_offset_m, -1e9);
+  }
+  const std::map<int, double> mocap = series.error.empty() ? eval::anchor_biases_from_mocap(series) : std::map<int, double>{};
+  double estimated_mean = 0.0;
+  if (r.mode == "tdoa" && !r.range_bias_m.empty()) {
+    for (const auto& [id, b] : r.range_bias_m) estimated_mean += b / static_cast<double>(r.range_bias_m.size());
+  }
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [id, a] : r.anchor_status) {
+    nlohmann::json row = {{"fused", a.fused_count},
+                          {"rejected", a.rejected_count},
+                          {"innovation_rms_m", a.innovation_rms_m()},
+                          {"mean_normalised_innovation_sq", a.mean_normalised_sq()},
+                          {"max_test_ratio", a.max_test_ratio}};
+    const auto f = r.fused_innovation_rms_m.find(id);
+    row["fused_innovation_rms_m"] = f != r.fused_innovation_rms_m.end() ? nlohmann::json(f->second) : nlohmann::json();
+    const auto m = mocap.find(id);
+    row["mocap_bias_m"] = m != mocap.end() ? nlohmann::json(m->second) : nlohmann::json();
+    const auto e = r.range_bias_m.find(id);
+    row["estimated_bias_m"] = e != r.range_bias_m.end() ? nlohmann::json(e->second - estimated_mean) : nlohmann::json();
+    out[std::to_string(id)] = row;
+  }
+  return out;
+}
+
 struct ReplayFeatures {
   bool accel_bias = false;  // estimated accelerometer bias state
   bool range_bias = false;  // estimated per-anchor range bias states
   bool full_accel = false;  // full-accelerometer motion model instead of the thrust-axis one
   bool drop_unknown_anchors = false;  // replay without the measurements to anchors the CSV lacks
-  bool tof_from_tag = false;  // add the tag's lever arm to the ToF readings
+  bool tof_from_tag = false;  // --tof-lever-arm: kept for old command lines (it is the default)
+  bool no_tof_lever_arm = false;  // take each ToF reading as the tag's height, as the firmware does
+  double tof_below_origin_m = 0.0;  // the ToF's origin below the body origin (part of the lever arm)
+  std::optional<double> twr_offset_m;  // unset: the profile's (landloc: kLpsTwrOffsetM, stock: 0)
   std::string profile = "landloc";  // est::EstimatorProfile by name
   bool flying_from_tof = false;  // the flying state from the ToF height (logs without sys.isFlying)
   bool keep_partial = false;  // a log cut short: replay the intact prefix with a warning
-  double range_bias_prior_m = eval::kLpsTwrOffsetM;  // prior mean of every range bias (calibrated elsewhere)
+  double range_bias_prior_m = 0.0;  // prior mean of every range bias, after the --twr-offset correction
   double range_bias_std_m = est::BiasStateConfig{}.range_std_m;
   double range_bias_walk = est::BiasStateConfig{}.range_random_walk;
 };
@@ -111,7 +149,10 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
   cfg.estimator.bias.range_random_walk = static_cast<float>(features.range_bias_walk);
   if (features.full_accel) cfg.use_full_accelerometer();
   if (features.flying_from_tof) cfg.flying = eval::ReplayConfig::Flying::FromTof;
-  cfg.tof_from_tag = features.tof_from_tag;
+  if (features.tof_from_tag) cfg.tof_from_tag = true;
+  if (features.no_tof_lever_arm) cfg.tof_from_tag = false;
+  cfg.tof_below_origin_m = features.tof_below_origin_m;
+  if (features.twr_offset_m) cfg.twr_offset_m = static_cast<float>(*features.twr_offset_m);
   cfg.drop_unknown_anchors = features.drop_unknown_anchors;
   std::string error;
   if (!eval::load_anchors_csv(anchors_path, &cfg.anchors, &error)) return fail(error);
@@ -152,7 +193,9 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
                    {"range_bias_prior_m", features.range_bias ? nlohmann::json(features.range_bias_prior_m) : nlohmann::json()},
                    {"range_bias_std_m", features.range_bias ? nlohmann::json(features.range_bias_std_m) : nlohmann::json()},
                    {"range_bias_walk_m_per_sqrt_s", features.range_bias ? nlohmann::json(features.range_bias_walk) : nlohmann::json()},
-                   {"tof_from_tag", features.tof_from_tag},
+                   {"tof_from_tag", cfg.tof_from_tag},
+                   {"tof_below_origin_m", cfg.tof_below_origin_m},
+                   {"twr_offset_m", r.mode == "twr" ? nlohmann::json(cfg.twr_offset_m) : nlohmann::json()},
                    {"motion_model", cfg.flying == eval::ReplayConfig::Flying::Never || !cfg.estimator.use_flying_model ? "full_accelerometer"
                                   : r.flying_from_log                           ? "the log's flying state"
                                   : cfg.flying == eval::ReplayConfig::Flying::FromTof ? "flying state from the ToF height"
@@ -167,6 +210,7 @@ int replay_command(const std::string& log_path, const std::string& anchors_path,
     for (const auto& c : r.flying_from_tof) j["flying_from_tof"].push_back({static_cast<double>(c.t_us - t0) * 1e-6, c.flying});
   }
   for (const auto& [id, b] : r.range_bias_m) j["estimated_bias"]["range_m"][std::to_string(id)] = b;
+  j["per_anchor"] = per_anchor_json(read.log, cfg, r);
   for (const auto& [id, p] : cfg.anchors) j["anchors_m"][std::to_string(id)] = {p.x(), p.y(), p.z()};  // for `view`
   if (r.evaluated > 0) {
     j["rmse_m"] = {{"3d", r.rmse_3d_m}, {"xy", r.rmse_xy_m}, {"z", r.rmse_z_m}};
@@ -377,11 +421,19 @@ int main(int argc, char** argv) {
   replay->add_flag("--accel-bias", features.accel_bias, "estimate an accelerometer bias (z only with the thrust-axis model)");
   replay->add_flag("--range-bias", features.range_bias, "estimate a range bias per anchor (TWR: +b, TDoA: +b1 - b0)");
   replay->add_option("--range-bias-prior", features.range_bias_prior_m,
-                     "prior mean of each range bias, m (default -0.26: the LPS TWR offset of the static-LOS anchor pairs)");
+                     "prior mean of each range bias after the --twr-offset correction, m (default 0)");
   replay->add_option("--range-bias-std", features.range_bias_std_m, "prior sigma of each range bias, m");
   replay->add_option("--range-bias-walk", features.range_bias_walk, "random walk of each range bias, m per sqrt(s)");
   replay->add_flag("--tof-lever-arm", features.tof_from_tag,
-                   "add the tag antenna's height above the body origin (--tag-offset z) to each ToF reading");
+                   "add the tag antenna's height above the body origin (--tag-offset z) to each ToF reading (the default)");
+  replay->add_flag("--no-tof-lever-arm", features.no_tof_lever_arm,
+                   "take each ToF reading as the tag antenna's height (the stock firmware's way)");
+  replay->add_option("--tof-below-origin", features.tof_below_origin_m,
+                     "the ToF's origin below the body origin, m, added to the lever arm (default 0; the UTIL flights' "
+                     "mocap gives 0.032)");
+  replay->add_option("--twr-offset", features.twr_offset_m,
+                     "TWR range offset, m, removed from every logged distance (default -0.26: the LPS TWR offset of "
+                     "the static-LOS anchor pairs; stock profiles 0)");
   replay->add_flag("--keep-partial", features.keep_partial,
                    "a log cut short or damaged: replay the records before the damage, with a warning (summary.json: truncated)");
   replay->add_flag("--flying-from-tof", features.flying_from_tof,
@@ -406,6 +458,14 @@ int main(int argc, char** argv) {
   rc->add_option("--out", rates.out_dir, "output directory (rates.json)")->required();
   rc->add_option("--repetitions", rates.repetitions, "seeds per cell (1, 2, …)");
   rc->add_option("--jobs", rates.jobs, "missions run in parallel");
+  app::HoldoutOptions holdout;
+  holdout.jobs = jobs;
+  holdout.data_dir = std::string(LANDLOC_SOURCE_DIR) + "/../shared/data";
+  auto* hc = app.add_subcommand("holdout", "leave-one-log-out choice of replay settings over the shared UTIL logs, "
+                                           "next to the stock profiles (holdout.json)");
+  hc->add_option("--data", holdout.data_dir, "shared/data directory (util/ inside)");
+  hc->add_option("--out", holdout.out_dir, "output directory (holdout.json)")->required();
+  hc->add_option("--jobs", holdout.jobs, "replays run in parallel");
   std::string view_dir;
   auto* vc = app.add_subcommand("view", "write DIR/view.html: a 3D viewer (browser, offline) of a run or replay output");
   vc->add_option("dir", view_dir, "output directory of `landloc run` or `landloc replay`")->required();
@@ -438,6 +498,7 @@ int main(int argc, char** argv) {
   if (*mc) return app::merge_command(merge);
   if (*fc) return app::faults_command(faults);
   if (*rc) return app::rates_command(rates);
+  if (*hc) return app::holdout_command(holdout);
   if (*run) return run_command(scenario, out, usd_logs);
   if (*replay) return replay_command(log_path, anchors_path, tag_offset, init_from_truth, features, out, !no_figures);
   return reproduce_command(out, repetitions, circle_s, jobs, !no_figures, flying_switch, only_systems);

@@ -31,8 +31,8 @@ TEST(EvalReplay, Tdoa3FlightWithoutGroundTruthInitialisation) {
   RecordProperty("rmse_xy_m", std::to_string(r.rmse_xy_m));
   RecordProperty("rmse_3d_m", std::to_string(r.rmse_3d_m));
   EXPECT_GT(r.evaluated, 10000u);  // 42 s airborne, pose at ≈ 278 Hz
-  EXPECT_LT(r.rmse_xy_m, 0.25);   // measured 0.165 m (stock Crazyflie EKF ≈ 0.2 m)
-  EXPECT_LT(r.rmse_z_m, 0.20);    // measured 0.131 m
+  EXPECT_LT(r.rmse_xy_m, 0.25);   // measured 0.173 m (stock profile 0.200 m)
+  EXPECT_LT(r.rmse_z_m, 0.06);    // measured 0.041 m (the ToF lever arm; without it 0.131 m)
   EXPECT_GT(r.rejected[static_cast<int>(est::Source::Tdoa)], 0u);  // the gross TDoA3 values
 }
 
@@ -40,8 +40,8 @@ TEST(EvalReplay, Tdoa2Flight) {
   const ReplayResult r = replay("tdoa2-flight-0425-traj1/0425-traj1", "anchors_0425.csv");
   ASSERT_TRUE(r.error.empty()) << r.error;
   RecordProperty("rmse_xy_m", std::to_string(r.rmse_xy_m));
-  EXPECT_LT(r.rmse_xy_m, 0.20);  // measured 0.131 m
-  EXPECT_LT(r.rmse_z_m, 0.20);
+  EXPECT_LT(r.rmse_xy_m, 0.20);  // measured 0.145 m
+  EXPECT_LT(r.rmse_z_m, 0.06);   // measured 0.039 m
 }
 
 TEST(EvalReplay, StaticTwrLogHorizontalErrorIsReportedAndBounded) {
@@ -50,9 +50,10 @@ TEST(EvalReplay, StaticTwrLogHorizontalErrorIsReportedAndBounded) {
   EXPECT_EQ(r.mode, "twr");
   RecordProperty("rmse_xy_m", std::to_string(r.rmse_xy_m));
   // Never airborne: every pose sample is evaluated. The LPS ranges are 0.24–0.39 m short
-  // (data/README §7), which a range-to-point model cannot absorb: measured 0.178 m.
+  // (data/README §7); the replay removes the static-LOS pairs' −0.26 m (kLpsTwrOffsetM): measured
+  // 0.046 m (0.272 m without the correction).
   EXPECT_GT(r.evaluated, 10000u);
-  EXPECT_LT(r.rmse_xy_m, 0.30);
+  EXPECT_LT(r.rmse_xy_m, 0.07);
   EXPECT_GT(r.fused[static_cast<int>(est::Source::Range)], 5000u);
 }
 

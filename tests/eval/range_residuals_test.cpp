@@ -110,4 +110,28 @@ TEST(FlightRangeError, TheSimulatorsModelHasTheMeasuredTimeScale) {
 }
 
 }  // namespace
+// Per-anchor biases from pair medians: a TDoA pair A→B sees b_B − b_A, so known per-anchor biases
+// (mean removed) come back from the medians of a ring of pairs plus a few skips; TWR keeps the
+// medians as they are.
+TEST(EvalRangeResiduals, AnchorBiasesFromPairMediansRecoverPerAnchorValues) {
+  const double b[8] = {0.10, -0.05, 0.20, 0.00, -0.15, 0.05, -0.10, 0.02};
+  double mean = 0;
+  for (double v : b) mean += v / 8;
+  ResidualSeries s;
+  s.mode = "tdoa";
+  for (int a = 0; a < 8; ++a) {
+    for (int step : {1, 2}) {
+      const int c = (a + step) % 8;
+      s.key_median_m[256 * a + c] = b[c] - b[a];
+    }
+  }
+  const auto est = anchor_biases_from_mocap(s);
+  ASSERT_EQ(est.size(), 8u);
+  for (int a = 0; a < 8; ++a) EXPECT_NEAR(est.at(a), b[a] - mean, 1e-6) << a;
+  ResidualSeries twr;
+  twr.mode = "twr";
+  twr.key_median_m = {{0, -0.26}, {3, -0.31}};
+  EXPECT_EQ(anchor_biases_from_mocap(twr), twr.key_median_m);
+}
+
 }  // namespace landloc::eval

@@ -61,6 +61,7 @@ void expect_replay_retraces_the_online_estimate(bool stock_flying_switch) {
   cfg.estimator = est::EstimatorConfig{};
   if (!stock_flying_switch) cfg.use_full_accelerometer();
   cfg.range_std_m = 0.13f;  // sim/drone.hpp
+  cfg.twr_offset_m = 0.0f;  // the simulated ranges carry no LPS offset
   cfg.initial_xy_std_m = 2.0;
   const eval::ReplayResult r = eval::replay_log(log, cfg);
   ASSERT_TRUE(r.error.empty()) << r.error;

@@ -45,7 +45,7 @@ set -e
 [ $rc -eq 0 ] || { echo "FAIL: landloc view four exited $rc"; exit 1; }
 "$landloc" run lps.yaml --out lps >/dev/null
 "$landloc" view lps
-"$landloc" replay four/md0.usdlog --anchors four/md0_anchors.csv --tag-offset 0,0,-0.032 --out replay --no-figures >/dev/null
+"$landloc" replay four/md0.usdlog --anchors four/md0_anchors.csv --tag-offset 0,0,-0.032 --twr-offset 0 --no-tof-lever-arm --out replay --no-figures >/dev/null
 "$landloc" view replay
 large=""
 if [ "$which" = all ]; then
