@@ -398,6 +398,10 @@ MissionResult run_mission(const MissionConfig& cfg) {
     out.mds[j].sensors = mds[j]->sensor_record();
     out.mds[j].ranges = mds[j]->ranges_received();
     out.mds[j].tdoas = mds[j]->tdoas_received();
+    for (int id = 0; id < est::kMaxStatusAnchors; ++id) {
+      const est::AnchorStatus& a = mds[j]->estimator().anchor_status(id);
+      if (a.innovations > 0 || a.rejected_count > 0) out.mds[j].anchor_status.emplace_back(id, a);
+    }
   }
   out.sim_seconds = to_seconds(q.now());
   out.security = security.outcome();

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -132,6 +133,8 @@ struct MdOutcome {
   std::vector<double> ranges_from_ad0_s;  // arrival times of the serving leader's (AD0's) ranges (round period)
   uint32_t ranges = 0;
   uint32_t tdoas = 0;        // TDoAs handed to the EKF (ranging mode tdoa)
+  // Its estimator's per-anchor status at the end (est::AnchorStatus), for the anchor ids it heard.
+  std::vector<std::pair<int, est::AnchorStatus>> anchor_status;
   double uwb_power_w = 0.0;  // mean over the circle
   double eval_from_s = 0.0, eval_to_s = 0.0;  // its evaluation window (its own circle's cruise)
   bool joined_late = false;

@@ -202,11 +202,21 @@ nlohmann::json summary_json(const sim::MissionResult& r, const RunMetrics& m) {
   j["anchors"] = ads;
   nlohmann::json mds = nlohmann::json::array();
   for (const auto& md : r.mds) {
+    // Per anchor id: the EKF's innovation status (PX4-style), so a bad anchor shows by its id.
+    nlohmann::json per_anchor = nlohmann::json::object();
+    for (const auto& [id, a] : md.anchor_status) {
+      per_anchor[std::to_string(id)] = {{"fused", a.fused_count},
+                                        {"rejected", a.rejected_count},
+                                        {"innovation_rms_m", a.innovation_rms_m()},
+                                        {"mean_normalised_innovation_sq", a.mean_normalised_sq()},
+                                        {"max_test_ratio", a.max_test_ratio}};
+    }
     mds.push_back({{"ranges", md.ranges},
                    {"tdoas", md.tdoas},
                    {"uwb_power_w", md.uwb_power_w},
                    {"evaluation_window_s", {md.eval_from_s, md.eval_to_s}},
-                   {"joined_late", md.joined_late}});
+                   {"joined_late", md.joined_late},
+                   {"per_anchor", per_anchor}});
   }
   j["mission_drones_detail"] = mds;
   j["sim_seconds"] = r.sim_seconds;

@@ -57,6 +57,18 @@ TEST(Mission, IdealLanding) {
   EXPECT_EQ(s.landing, 0.0);  // placed by hand exactly, announced exactly
   EXPECT_NEAR(s.period, 0.048, 0.002);  // 4 ADs × 4 MDs × 3 ms
   for (const auto& md : r.mds) EXPECT_GT(md.ranges, 4u * 8u * 15u);
+  // The per-anchor status (run's summary.json, per_anchor): one row per AD it ranged to, and the
+  // rows' fused + rejected are every range its estimator saw.
+  for (const auto& md : r.mds) {
+    EXPECT_EQ(md.anchor_status.size(), 4u);
+    uint32_t seen = 0;
+    for (const auto& [id, a] : md.anchor_status) {
+      seen += a.fused_count + a.rejected_count;
+      EXPECT_GT(a.fused_count, 0u) << id;
+      EXPECT_LT(a.innovation_rms_m(), 0.5f) << id;
+    }
+    EXPECT_GT(seen, 4u * 8u * 15u);
+  }
 }
 
 TEST(Mission, AutomaticLandingAnnouncesItsEstimatedLandingPoint) {
