@@ -21,7 +21,12 @@ const std::string kUtil = std::string(LANDLOC_SHARED_DATA) + "/util/";
 double real_drift(const std::string& log) {
   const auto read = io::read_usd_log_file(kUtil + log);
   EXPECT_TRUE(read.ok()) << read.error.message;
-  const auto w = dead_reckoning_drift(read.log, ReplayConfig{}, 6.0, 1.0);
+  // Without the ToF lever arm: the estimate then tracks the flow deck's height, which the flow
+  // model divides by (with the arm it tracks the tag, 0.09 m higher, and the flow reads ≈ 10 % slow
+  // at 1 m: drift 0.058 / 0.054 per metre instead).
+  ReplayConfig cfg;
+  cfg.tof_from_tag = false;
+  const auto w = dead_reckoning_drift(read.log, cfg, 6.0, 1.0);
   EXPECT_GT(w.size(), 25u);
   return drift_per_metre(w);
 }
