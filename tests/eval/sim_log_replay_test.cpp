@@ -66,6 +66,7 @@ void expect_replay_retraces_the_online_estimate(bool stock_flying_switch,
     if (!stock_flying_switch) cfg.use_full_accelerometer();
     cfg.range_std_m = 0.13f;  // sim/drone.hpp
     cfg.flow_std_px = 0.135f;
+    cfg.twr_offset_m = 0.0f;  // the simulated ranges carry no LPS offset
   } else {
     cfg.use_profile(profile);  // what `landloc replay --profile` runs
   }
