@@ -16,6 +16,12 @@ void AnchorDroneRole::set_position(const float position_m[3]) {
   for (int i = 0; i < 3; ++i) position_m_[i] = position_m[i];
 }
 
+void AnchorDroneRole::set_position(const float position_m[3], uint8_t version) {
+  set_position(position_m);
+  has_version_ = true;
+  version_ = version;
+}
+
 void AnchorDroneRole::listen(uwb::Radio& radio, bool on) {
   awake_ = on;
   node_.set_listening(on);
@@ -48,7 +54,8 @@ void AnchorDroneRole::announce_mission_drones(uint8_t n) {
 
 void AnchorDroneRole::poll(uwb::Radio& radio, uint8_t md) {
   const uint8_t dst = static_cast<uint8_t>(config_.first_md_id + md);
-  const uwb::StartResult r = initiator_.start(radio, dst, uwb::TwrMethod::DoubleSided3, position_m_);
+  const uwb::StartResult r = has_version_ ? initiator_.start(radio, dst, uwb::TwrMethod::DoubleSided3, position_m_, version_)
+                                          : initiator_.start(radio, dst, uwb::TwrMethod::DoubleSided3, position_m_);
   if (r.status == uwb::RangeStatus::Ok) {
     ++counters_.polls_started;
     node_timer_.note(radio, r.timeout_us);

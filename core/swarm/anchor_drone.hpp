@@ -43,6 +43,9 @@ class AnchorDroneRole final : public uwb::EventHandler, public uwb::FrameMonitor
 
   // The position this AD announces in its polls: its landing estimate, or the ASL result.
   void set_position(const float position_m[3]);
+  // The same, as solution `version` of a survey that keeps running (issue 15, item 4): the polls
+  // carry the version, and an MD that sees it change moves to the new position smoothly.
+  void set_position(const float position_m[3], uint8_t version);
   const float* position() const { return position_m_; }
 
   // Begin serving mission-drones (after landing); returns the timeout to arm.
@@ -73,6 +76,8 @@ class AnchorDroneRole final : public uwb::EventHandler, public uwb::FrameMonitor
   uwb::Messenger& messenger_;
   AnchorDroneConfig config_;
   float position_m_[3] = {0, 0, 0};
+  bool has_version_ = false;
+  uint8_t version_ = 0;
   bool running_ = false;
   AnchorDroneCounters counters_{};
 

@@ -16,12 +16,23 @@ TwrInitiator::TwrInitiator(Node& node, const TwrConfig& config, RangingObserver*
 }
 
 StartResult TwrInitiator::start(Radio& radio, uint8_t peer, TwrMethod method, const float* position_m) {
+  return start_poll(radio, peer, method, position_m, false, 0);
+}
+
+StartResult TwrInitiator::start(Radio& radio, uint8_t peer, TwrMethod method, const float* position_m, uint8_t position_version) {
+  return start_poll(radio, peer, method, position_m, position_m != nullptr, position_version);
+}
+
+StartResult TwrInitiator::start_poll(Radio& radio, uint8_t peer, TwrMethod method, const float* position_m, bool has_version,
+                                     uint8_t version) {
   if (state_ != State::Idle || !node_.acquire(this)) return {RangeStatus::Busy, kNoTimeout};
   PollPayload poll;
   poll.sequence = static_cast<uint8_t>(sequence_ + 1);
   poll.method = method;
   if (position_m != nullptr) {
     poll.has_position = true;
+    poll.has_version = has_version;
+    poll.version = version;
     if (!position_to_mm(position_m, poll.position_mm)) {
       node_.release(this);
       return {RangeStatus::InvalidArgument, kNoTimeout};

@@ -25,6 +25,8 @@ class TwrInitiator final : public Protocol {
   // With `position_m` the poll is a RangeInitCoords carrying it. On anything but Ok nothing was
   // sent and no result will be reported.
   StartResult start(Radio& radio, uint8_t peer, TwrMethod method, const float* position_m = nullptr);
+  // The same, the position tagged with `position_version` (a 9-byte RangeInitCoords).
+  StartResult start(Radio& radio, uint8_t peer, TwrMethod method, const float* position_m, uint8_t position_version);
 
   bool busy() const { return state_ != State::Idle; }
   const TwrConfig& config() const { return config_; }
@@ -36,6 +38,7 @@ class TwrInitiator final : public Protocol {
  private:
   enum class State : uint8_t { Idle, AwaitResponse, AwaitFinalTx, AwaitResult };
 
+  StartResult start_poll(Radio& radio, uint8_t peer, TwrMethod method, const float* position_m, bool has_version, uint8_t version);
   TimeoutUs on_response(Radio& radio, const Frame& frame, const RadioEvent& event);
   TimeoutUs finish(Radio& radio, RangeStatus status, bool has_range, float tof_ticks, float range_m);
 

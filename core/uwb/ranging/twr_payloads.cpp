@@ -10,6 +10,7 @@ namespace {
 
 constexpr uint8_t kPollLength = 2;
 constexpr uint8_t kPollCoordsLength = 8;
+constexpr uint8_t kPollCoordsVersionLength = 9;
 constexpr uint8_t kResponseLength = 9;
 constexpr uint8_t kFinalLength = 13;
 constexpr uint8_t kResultLength = 5;
@@ -35,6 +36,10 @@ void encode_poll(const PollPayload& poll, Frame* frame) {
   if (poll.has_position) {
     for (int i = 0; i < 3; ++i) put_i16(&frame->payload[2 + 2 * i], poll.position_mm[i]);
     frame->payload_length = kPollCoordsLength;
+    if (poll.has_version) {
+      frame->payload[8] = poll.version;
+      frame->payload_length = kPollCoordsVersionLength;
+    }
   }
 }
 
@@ -67,12 +72,15 @@ void encode_result(const ResultPayload& result, Frame* frame) {
 PayloadStatus decode_poll(const Frame& frame, PollPayload* out) {
   const bool coords = frame.type == FrameType::RangeInitCoords;
   if (!coords && frame.type != FrameType::RangeInit) return PayloadStatus::WrongType;
-  if (frame.payload_length != (coords ? kPollCoordsLength : kPollLength)) return PayloadStatus::WrongLength;
+  const bool versioned = coords && frame.payload_length == kPollCoordsVersionLength;
+  if (frame.payload_length != (coords ? kPollCoordsLength : kPollLength) && !versioned) return PayloadStatus::WrongLength;
   if (frame.payload[1] >= kTwrMethodCount) return PayloadStatus::BadField;
   out->sequence = frame.payload[0];
   out->method = static_cast<TwrMethod>(frame.payload[1]);
   out->has_position = coords;
   for (int i = 0; i < 3; ++i) out->position_mm[i] = coords ? get_i16(&frame.payload[2 + 2 * i]) : int16_t{0};
+  out->has_version = versioned;
+  out->version = versioned ? frame.payload[8] : uint8_t{0};
   return PayloadStatus::Ok;
 }
 

@@ -3,6 +3,7 @@
 // 32 bits of the 40-bit device time (intervals are taken modulo 2^32).
 //   RangeInit        seq, method                              2 bytes
 //   RangeInitCoords  seq, method, x, y, z (int16 mm)          8 bytes
+//                    … , version (uint8)                    9 bytes: a position that may change (issue 15, item 4)
 //   Response         seq, poll_rx, resp_tx                    9 bytes
 //   Final3 / Final4  seq, poll_tx, resp_rx, final_tx         13 bytes
 //   Result4          seq, range (float32 m)                   5 bytes
@@ -22,6 +23,8 @@ struct PollPayload {
   TwrMethod method = TwrMethod::DoubleSided3;
   bool has_position = false;
   int16_t position_mm[3] = {0, 0, 0};
+  bool has_version = false;  // with a position only: which solution of a survey it is
+  uint8_t version = 0;
 };
 
 struct ResponsePayload {

@@ -43,6 +43,8 @@ TimeoutUs TwrResponder::on_poll(Radio& radio, const Frame& frame, const RadioEve
   result_.sequence = poll.sequence;
   result_.has_peer_position = poll.has_position;
   for (int i = 0; i < 3; ++i) result_.peer_position_m[i] = static_cast<float>(poll.position_mm[i]) * 1e-3f;
+  result_.has_peer_version = poll.has_version;
+  result_.peer_version = poll.version;
   poll_rx_ = event.timestamp_ticks;
   result_.last_rx_ticks = poll_rx_;
   clock_.start(radio, config_.watchdog_us);

@@ -49,6 +49,8 @@ struct RangeResult {
   float tof_ticks = 0.0f;
   bool has_peer_position = false;  // the poll carried the initiator's position (RangeInitCoords)
   float peer_position_m[3] = {0.0f, 0.0f, 0.0f};
+  bool has_peer_version = false;  // the position carried a version (a survey's solution, issue 15 item 4)
+  uint8_t peer_version = 0;
   uint64_t last_rx_ticks = 0;  // local RX timestamp of the last frame of the exchange
 };
 

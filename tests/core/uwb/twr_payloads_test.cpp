@@ -33,6 +33,35 @@ TEST(TwrPayloads, PollWithAndWithoutCoordinates) {
   EXPECT_EQ(q.position_mm[0], -2000);
   EXPECT_EQ(q.position_mm[1], 2000);
   EXPECT_EQ(q.position_mm[2], 17);
+  EXPECT_FALSE(q.has_version);
+  EXPECT_EQ(f.payload_length, 8);
+}
+
+// Issue 15, item 4: a position that may change carries its version in a ninth byte; the 8-byte
+// poll is what it was (the paper's systems), and a coordinate poll of any other length is refused.
+TEST(TwrPayloads, AVersionedPositionRoundTripsAndTheOldPollIsUnchanged) {
+  Frame f;
+  PollPayload p;
+  p.sequence = 7;
+  p.has_position = true;
+  p.position_mm[0] = -1234;
+  p.has_version = true;
+  p.version = 201;
+  encode_poll(p, &f);
+  EXPECT_EQ(f.type, FrameType::RangeInitCoords);
+  EXPECT_EQ(f.payload_length, 9);
+  PollPayload q;
+  ASSERT_EQ(decode_poll(f, &q), PayloadStatus::Ok);
+  EXPECT_TRUE(q.has_version);
+  EXPECT_EQ(q.version, 201);
+  EXPECT_EQ(q.position_mm[0], -1234);
+  f.payload_length = 10;
+  EXPECT_EQ(decode_poll(f, &q), PayloadStatus::WrongLength);
+  // A version without a position is not sent: a plain RangeInit.
+  p.has_position = false;
+  encode_poll(p, &f);
+  EXPECT_EQ(f.type, FrameType::RangeInit);
+  EXPECT_EQ(f.payload_length, 2);
 }
 
 TEST(TwrPayloads, ResponseFinalResultRoundTrip) {
