@@ -274,7 +274,11 @@ MissionResult run_mission(const MissionConfig& cfg) {
     UwbDevice* dev = anchors[i];
     serve[i] = std::make_unique<swarm::AnchorDroneRole>(dev->node(), dev->initiator(), dev->messenger(), a);
     const Eigen::Vector3f p = out.ads[i].announced.cast<float>();
-    serve[i]->set_position(p.data());
+    if (survey_run) {
+      serve[i]->set_position(p.data(), static_cast<uint8_t>(survey_run->survey(i).solution().version));  // a survey that goes on
+    } else {
+      serve[i]->set_position(p.data());
+    }
     dev->set_handler(serve[i].get());
     ad_energy0[i] = energy_j(dev, q);
   }
@@ -288,6 +292,11 @@ MissionResult run_mission(const MissionConfig& cfg) {
   }
   const double t_serving = to_seconds(q.now());
   out.serving_from_s = t_serving;
+  std::unique_ptr<ServingSurvey> serving_survey;  // self-surveying in the paper's TDMA: the survey goes on (step 4)
+  if (survey_run && !tdoa && !btwr) {
+    serving_survey = std::make_unique<ServingSurvey>(cfg, q, anchors, serve, first_live, *survey_run, out);
+    serving_survey->schedule(t_serving + cfg.survey_interval_s);
+  }
   if (cfg.security.reboot_after_s >= 0.0) security.schedule_reboot(anchors[first_live], t_serving + cfg.security.reboot_after_s);
   if (f.ad_failure_index >= 0 && !out.ads[f.ad_failure_index].failed) {
     q.schedule_at(from_seconds(t_serving + f.ad_failure_after_s), [&out, &anchors, &f] {
@@ -398,6 +407,7 @@ MissionResult run_mission(const MissionConfig& cfg) {
     out.mds[j].sensors = mds[j]->sensor_record();
     out.mds[j].ranges = mds[j]->ranges_received();
     out.mds[j].tdoas = mds[j]->tdoas_received();
+    out.mds[j].anchor_versions = mds[j]->mission_role().counters().new_versions;
   }
   out.sim_seconds = to_seconds(q.now());
   out.security = security.outcome();

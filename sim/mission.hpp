@@ -108,6 +108,10 @@ struct MissionConfig {
   uint32_t slot_us = 3000;               // paper §IV
   uint16_t asl_measurements_per_pair = 100;  // n_meas, paper §IV-C
   double survey_duration_s = 2.0;  // self-surveying: how long the landed ADs range among themselves
+  // Self-surveying while serving (issue 15, item 2): every survey_interval_s the ADs pause
+  // serving for survey_window_s of beacons, re-solve and announce a new version (0: off).
+  double survey_interval_s = 5.0;
+  double survey_window_s = 0.1;
   bool record_md_sensors = false;  // keep each MD's sensor streams (for --usd-logs)
   // Every drone's estimator switches motion model on a supervisor-like flying detector, as the
   // stock Crazyflie (DroneConfig::stock_flying_switch).
@@ -132,6 +136,7 @@ struct MdOutcome {
   std::vector<double> ranges_from_ad0_s;  // arrival times of the serving leader's (AD0's) ranges (round period)
   uint32_t ranges = 0;
   uint32_t tdoas = 0;        // TDoAs handed to the EKF (ranging mode tdoa)
+  uint32_t anchor_versions = 0;  // new versions of anchor positions it slewed to (self-surveying, MissionDroneRole)
   double uwb_power_w = 0.0;  // mean over the circle
   double eval_from_s = 0.0, eval_to_s = 0.0;  // its evaluation window (its own circle's cruise)
   bool joined_late = false;
@@ -148,6 +153,8 @@ struct MissionResult {
   int asl_leader = 0;  // index of the AD that led the self-localization (succession after a fault)
   bool asl_ran = false;
   bool survey_ran = false;  // self-surveying: the landed survey set the announced positions
+  int survey_updates = 0;   // self-surveying: solutions announced while serving (versions after the first)
+  double survey_update_max_m = 0.0;  // the largest move of an announced position by such an update
   swarm::AslTimings asl{};
   double sim_seconds = 0.0;
   SecurityOutcome security{};

@@ -32,9 +32,10 @@ swarm::SelfSurveyConfig survey_config(int anchors) {
 
 BeaconSurveyRun::BeaconSurveyRun(EventQueue& queue, const std::vector<UwbDevice*>& devices,
                                  const swarm::BeaconSchedule& schedule, const swarm::SelfSurveyConfig& survey)
-    : queue_(queue), devices_(devices), roles_(devices.size()), surveys_(devices.size()) {
+    : queue_(queue), devices_(devices), roles_(devices.size()), work_(std::make_unique<swarm::SelfSurveyWorkspace>()),
+      surveys_(devices.size()) {
   for (size_t i = 0; i < devices_.size(); ++i) {
-    surveys_[i] = std::make_unique<swarm::SelfSurvey>(survey);
+    surveys_[i] = std::make_unique<swarm::SelfSurvey>(survey, *work_);
     swarm::BeaconAnchorConfig c;
     c.index = static_cast<uint8_t>(i);
     c.first_ad_id = survey.first_ad_id;
@@ -48,6 +49,10 @@ BeaconSurveyRun::BeaconSurveyRun(EventQueue& queue, const std::vector<UwbDevice*
 void BeaconSurveyRun::set_position(int i, const Eigen::Vector3d& position_m) {
   const Eigen::Vector3f p = position_m.cast<float>();
   roles_[i]->set_position(p.data());
+}
+
+void BeaconSurveyRun::resume() {
+  for (auto& s : surveys_) s->resume();
 }
 
 void BeaconSurveyRun::start() {
@@ -219,6 +224,76 @@ bool self_surveying_survey(const MissionConfig& cfg, EventQueue& q, const std::v
   }
   out.survey_ran = true;
   return true;
+}
+
+ServingSurvey::ServingSurvey(const MissionConfig& cfg, EventQueue& q, const std::vector<UwbDevice*>& anchors,
+                             std::vector<std::unique_ptr<swarm::AnchorDroneRole>>& serve, int first_live,
+                             BeaconSurveyRun& run, MissionResult& out)
+    : config_(cfg), queue_(q), anchors_(anchors), serve_(serve), first_live_(first_live), run_(run), out_(out),
+      versions_(anchors.size(), 0) {
+  for (size_t i = 0; i < anchors_.size(); ++i) {
+    versions_[i] = static_cast<uint8_t>(run_.survey(static_cast<int>(i)).solution().version);
+  }
+}
+
+void ServingSurvey::schedule(double t_s) {
+  if (!(config_.survey_interval_s > 0.0)) return;
+  queue_.schedule_at(from_seconds(t_s), [this] { pause(); });
+}
+
+// No new polls; the exchanges in flight end within the TWR watchdog (10 ms, twr_types.hpp).
+void ServingSurvey::pause() {
+  if (out_.ads[first_live_].failed) return;  // the followers time their slots by the leader: keep serving as they are
+  for (size_t i = 0; i < anchors_.size(); ++i) {
+    if (serve_[i] && !out_.ads[i].failed) serve_[i]->stop(anchors_[i]->radio());
+  }
+  queue_.schedule_at(queue_.now() + from_seconds(0.012), [this] { window(); });
+}
+
+void ServingSurvey::window() {
+  const int m = static_cast<int>(anchors_.size());
+  for (int i = 0; i < m; ++i) {
+    if (!out_.ads[i].failed) run_.set_position(i, out_.ads[i].announced);
+  }
+  run_.resume();
+  run_.start();
+  queue_.schedule_at(queue_.now() + from_seconds(config_.survey_window_s), [this] { resume(); });
+}
+
+void ServingSurvey::resume() {
+  run_.stop();
+  const int m = static_cast<int>(anchors_.size());
+  float targets[swarm::kMaxBeaconAnchors][2] = {}, std_m[swarm::kMaxBeaconAnchors] = {};
+  layout_of(kAdTargets, m, targets);
+  const swarm::SelfSurveyConfig sc = survey_config(m);
+  for (int i = 0; i < m; ++i) std_m[i] = sc.takeoff_std_m;  // every announced position is a survey's now
+  bool updated = false;
+  for (int i = first_live_; i < m; ++i) {
+    if (out_.ads[i].failed || !serve_[i]) continue;
+    const swarm::SurveySolution s = run_.survey(i).solve_landed(targets, std_m);
+    if (s.status == swarm::SurveyStatus::Ok && s.solved[i]) {
+      const Eigen::Vector3d p(s.position_m[i][0], s.position_m[i][1], s.position_m[i][2]);
+      out_.survey_update_max_m = std::max(out_.survey_update_max_m, (p - out_.ads[i].announced).norm());
+      out_.ads[i].announced = p;
+      versions_[i] = static_cast<uint8_t>(s.version);
+      updated = true;
+    }  // no solution (e.g. too few pairs this time): the AD keeps announcing the last one
+    const Eigen::Vector3f pf = out_.ads[i].announced.cast<float>();
+    serve_[i]->set_position(pf.data(), versions_[i]);
+  }
+  out_.survey_updates += updated ? 1 : 0;
+  // Serving again as the mission started it: the followers listen first, the leader 1 ms later.
+  for (int i = m - 1; i >= first_live_ + 1; --i) {
+    if (out_.ads[i].failed || !serve_[i]) continue;
+    anchors_[i]->set_handler(serve_[i].get());
+    anchors_[i]->arm_timeout(serve_[i]->start(anchors_[i]->radio()));
+  }
+  queue_.schedule_at(queue_.now() + from_microseconds(1000), [this] {
+    UwbDevice* lead = anchors_[first_live_];
+    lead->set_handler(serve_[first_live_].get());
+    lead->arm_timeout(serve_[first_live_]->start(lead->radio()));
+  });
+  schedule(to_seconds(queue_.now()) + config_.survey_interval_s);
 }
 
 }  // namespace landloc::sim

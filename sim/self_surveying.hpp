@@ -14,7 +14,10 @@
 //     half takes its rows; then the second half flies out and lands;
 //  3. all landed: the same survey again, now the first half known and the second dead-reckoned;
 //     what each AD announces to the MDs is its row of that solution.
-// The survey runs before the ADs serve (they serve in the paper's TDMA), not while they serve.
+//  4. while they serve (the paper's TDMA), every survey_interval_s the ADs pause serving for
+//     survey_window_s of beacons (the exchanges in flight end first); the pair averages keep
+//     growing, every AD solves again onto the positions the ADs announce (all known to a few cm
+//     now), and announces its row as a new version; the MDs slew to it (MissionDroneRole).
 #pragma once
 
 #include <cstdint>
@@ -24,6 +27,7 @@
 
 #include <Eigen/Core>
 
+#include "core/swarm/anchor_drone.hpp"
 #include "core/swarm/survey/self_survey.hpp"
 #include "sim/drone.hpp"
 #include "sim/event_queue.hpp"
@@ -45,6 +49,8 @@ class BeaconSurveyRun {
   void set_position(int i, const Eigen::Vector3d& position_m);
   void start();
   void stop();
+  // Before another window of the same geometry: the averages stay, the kept beacons go.
+  void resume();
   // Runs the queue until every live AD holds ≥ per_pair ranges of every pair among the live
   // ADs, or timeout_s passes. Returns the seconds it took, or a negative value on timeout.
   double run_until_pairs(uint32_t per_pair, double timeout_s);
@@ -56,6 +62,8 @@ class BeaconSurveyRun {
   EventQueue& queue_;
   std::vector<UwbDevice*> devices_;
   std::vector<std::unique_ptr<swarm::BeaconAnchorRole>> roles_;
+  // One workspace for all: the ADs solve one after another (each drone has its own on the MCU).
+  std::unique_ptr<swarm::SelfSurveyWorkspace> work_;
   std::vector<std::unique_ptr<swarm::SelfSurvey>> surveys_;
 };
 
@@ -71,5 +79,31 @@ double self_surveying_deploy(const MissionConfig& config, EventQueue& queue, con
 // survey gives no solution).
 bool self_surveying_survey(const MissionConfig& config, EventQueue& queue, const std::vector<UwbDevice*>& anchors,
                            std::vector<std::unique_ptr<Drone>>& ad_drones, MissionResult& result, BeaconSurveyRun& run);
+
+// Step 4: the survey while the ADs serve in the paper's TDMA (`serve[i]` AD i's serving role,
+// started by the mission; `first_live` the serving leader). Schedules itself on the queue.
+class ServingSurvey {
+ public:
+  ServingSurvey(const MissionConfig& config, EventQueue& queue, const std::vector<UwbDevice*>& anchors,
+                std::vector<std::unique_ptr<swarm::AnchorDroneRole>>& serve, int first_live, BeaconSurveyRun& run,
+                MissionResult& result);
+  // The first window at t_s, then every survey_interval_s.
+  void schedule(double t_s);
+  // The version AD i announces (its survey's latest solution; the final survey's at the start).
+  uint8_t version(int i) const { return versions_[i]; }
+
+ private:
+  void pause();
+  void window();
+  void resume();
+  const MissionConfig& config_;
+  EventQueue& queue_;
+  std::vector<UwbDevice*> anchors_;
+  std::vector<std::unique_ptr<swarm::AnchorDroneRole>>& serve_;
+  int first_live_;
+  BeaconSurveyRun& run_;
+  MissionResult& out_;
+  std::vector<uint8_t> versions_;
+};
 
 }  // namespace landloc::sim

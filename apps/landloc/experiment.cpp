@@ -191,6 +191,10 @@ nlohmann::json summary_json(const sim::MissionResult& r, const RunMetrics& m) {
   j["l_rmse_aligned_m"] = m.l_rmse_aligned_m ? nlohmann::json(*m.l_rmse_aligned_m) : nlohmann::json(nullptr);
   j["anchor_frame_error_m"] = m.anchor_frame_error_m ? nlohmann::json(*m.anchor_frame_error_m) : nlohmann::json(nullptr);
   if (r.asl_ran) j["asl_leader"] = r.asl_leader;
+  if (r.survey_ran) {
+    j["survey_updates"] = r.survey_updates;  // self-surveying: solutions announced while serving
+    j["survey_update_max_m"] = r.survey_update_max_m;
+  }
   nlohmann::json ads = nlohmann::json::array();
   for (const auto& a : r.ads) {
     ads.push_back({{"target", {a.target.x(), a.target.y(), a.target.z()}},

@@ -3,6 +3,7 @@
 // leapfrog deployment and the landed survey (sim/self_surveying.hpp), then the MDs' circle.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "apps/landloc/experiment.hpp"
@@ -66,6 +67,34 @@ TEST(SelfSurveyingMission, AnAdDeadAfterLandingLeavesTheOthersServing) {
   const auto m = app::measure(r, &error);
   ASSERT_TRUE(m) << error;
   EXPECT_LT(m->l_rmse_m, 0.3);
+}
+
+// Issue 15, items 2 and 4: the survey goes on while the ADs serve (a 0.1 s beacon window every
+// 5 s), every AD announces each solution as a new version, and the MDs slew to it; the updates
+// move the positions by millimetres (the static pair biases stay: the average gains little).
+TEST(SelfSurveyingMission, TheSurveyGoesOnWhileServingAndTheMdsTakeEveryVersion) {
+  sim::MissionConfig c;
+  c.system = sim::System::SelfSurveying;
+  c.mission_drones = 4;
+  c.seed = 2;
+  c.circle_duration_s = 12.0;
+  const sim::MissionResult r = sim::run_mission(c);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_GE(r.survey_updates, 3);  // ≈ 20 s of serving
+  EXPECT_GT(r.survey_update_max_m, 0.0);
+  EXPECT_LT(r.survey_update_max_m, 0.01);
+  for (const auto& md : r.mds) EXPECT_GE(md.anchor_versions, 4u * (r.survey_updates - 1));  // every AD's, but a last one unseen
+  std::string error;
+  const auto with = app::measure(r, &error);
+  ASSERT_TRUE(with) << error;
+  c.survey_interval_s = 0.0;  // the survey ends when serving starts
+  const sim::MissionResult off = sim::run_mission(c);
+  ASSERT_TRUE(off.error.empty()) << off.error;
+  EXPECT_EQ(off.survey_updates, 0);
+  const auto without = app::measure(off, &error);
+  ASSERT_TRUE(without) << error;
+  // The windows cost the MDs 0.1 s of ranges in 5 s: the accuracy stays.
+  EXPECT_LT(std::fabs(with->l_rmse_m - without->l_rmse_m), 0.01);
 }
 
 TEST(SelfSurveyingMission, ScenarioNamesTheSystem) {

@@ -25,9 +25,18 @@ float robust_cost(const PairSurvey& pairs, const ShapeResult& shape, const Shape
 AnchorSurvey survey_anchors(const PairSurvey& pairs, const MdsCoordinates& commanded, const ShapeRefinementConfig& config,
                             ShapeRefiner& refiner) {
   AnchorSurvey out;
+  AnchorSurveyWorkspace work;
+  survey_anchors(pairs, commanded, config, refiner, work, out);
+  return out;
+}
+
+void survey_anchors(const PairSurvey& pairs, const MdsCoordinates& commanded, const ShapeRefinementConfig& config,
+                    ShapeRefiner& refiner, AnchorSurveyWorkspace& work, AnchorSurvey& out) {
   const int n = pairs.n;
+  out.mds_status = MdsStatus::BadSize;
+  out.mds.resize(0, 3);
   out.shape.status = ShapeStatus::BadInput;
-  if (n < config.dims + 1 || n > kMaxMdsAnchors || commanded.rows() != n) return out;
+  if (n < config.dims + 1 || n > kMaxMdsAnchors || commanded.rows() != n) return;
   // Live anchors: at least dims measured pairs (repeated: dropping one can starve another).
   bool live[kMaxMdsAnchors];
   for (int i = 0; i < n; ++i) live[i] = true;
@@ -46,9 +55,10 @@ AnchorSurvey survey_anchors(const PairSurvey& pairs, const MdsCoordinates& comma
   }
   if (m < config.dims + 1) {
     out.shape.status = ShapeStatus::TooFewAnchors;
-    return out;
+    return;
   }
-  DistanceMatrix d(m, m);
+  DistanceMatrix& d = work.distances;
+  d.resize(m, m);
   for (int a = 0; a < m; ++a) {
     for (int b = 0; b < m; ++b) {
       const int i = index[a], j = index[b];
@@ -56,34 +66,36 @@ AnchorSurvey survey_anchors(const PairSurvey& pairs, const MdsCoordinates& comma
       d(a, b) = i == j ? 0.0f : measured ? pairs.distance_m[i][j] : pair_distance(commanded, i, j, config.dims);
     }
   }
-  const MdsResult mds = classical_mds(d, config.dims);
+  MdsResult& mds = work.mds_result;
+  classical_mds(d, config.dims, work.mds, mds);
   out.mds_status = mds.status;
-  if (mds.status != MdsStatus::Ok) return out;
-  MdsCoordinates start = commanded;  // dead anchors keep their commanded place (not surveyed)
+  if (mds.status != MdsStatus::Ok) return;
+  MdsCoordinates& start = work.start;
+  start = commanded;  // dead anchors keep their commanded place (not surveyed)
   for (int a = 0; a < m; ++a) {
     start.row(index[a]) = mds.coordinates.row(a);
     if (config.dims == 2) start(index[a], 2) = commanded(index[a], 2);
   }
-  // The MDS start alone, aligned to the commanded layout, for comparison.
-  ShapeResult mds_only;
+  // The MDS start alone, aligned to the commanded layout, for comparison (out.shape as scratch).
+  ShapeResult& mds_only = out.shape;
   mds_only.coordinates = start;
   for (int i = 0; i < n; ++i) mds_only.surveyed[i] = live[i], mds_only.covariance[i].setZero();
-  if (resolve_reflection(mds_only, commanded, config.dims)) out.mds = mds_only.coordinates;
+  if (resolve_reflection(mds_only, commanded, config.dims, work.points)) out.mds = mds_only.coordinates;
   // Stress has local minima (an anchor folded over its neighbours, most often when an outlier
   // pair distorts the MDS start): refine from the MDS start and from the commanded layout (which
   // the landing error keeps within a few tens of cm) and keep the fit that explains all measured
   // pairs better (robust cost, rejected pairs included).
-  out.shape = refiner.refine(pairs, start, config);
-  MdsCoordinates start2 = commanded;
-  const ShapeResult second = refiner.refine(pairs, start2, config);
+  refiner.refine(pairs, start, config, out.shape);
+  start = commanded;
+  ShapeResult& second = work.second;
+  refiner.refine(pairs, start, config, second);
   if (second.status == ShapeStatus::Ok &&
       (out.shape.status != ShapeStatus::Ok || robust_cost(pairs, second, config) < robust_cost(pairs, out.shape, config))) {
     out.shape = second;
   }
-  if (out.shape.status == ShapeStatus::Ok && !resolve_reflection(out.shape, commanded, config.dims)) {
+  if (out.shape.status == ShapeStatus::Ok && !resolve_reflection(out.shape, commanded, config.dims, work.points)) {
     out.shape.status = ShapeStatus::NotRigid;
   }
-  return out;
 }
 
 }  // namespace landloc::est

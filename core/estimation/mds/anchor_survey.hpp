@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/estimation/mds/shape_refinement.hpp"
+#include "core/estimation/mds/weighted_procrustes.hpp"
 
 namespace landloc::est {
 
@@ -16,7 +17,21 @@ struct AnchorSurvey {
   MdsStatus mds_status = MdsStatus::BadSize;
 };
 
-// `refiner` holds the workspace (static storage on the MCU).
+// What the survey needs beside the refiner (whose 48 × 48 normal matrix and factor are most of
+// its ≈ 19 kB) and beyond its input and result: static storage on the MCU, shared by whatever
+// solves one survey at a time; survey_anchors then keeps only a few hundred bytes on the stack.
+struct AnchorSurveyWorkspace {
+  MdsWorkspace mds;
+  MdsResult mds_result;
+  DistanceMatrix distances;
+  MdsCoordinates start;
+  ShapeResult second;  // the fit from the commanded layout
+  AlignmentPoint points[kMaxMdsAnchors];  // resolve_reflection's
+};
+
+void survey_anchors(const PairSurvey& pairs, const MdsCoordinates& commanded, const ShapeRefinementConfig& config,
+                    ShapeRefiner& refiner, AnchorSurveyWorkspace& work, AnchorSurvey& out);
+// The same with the AnchorSurveyWorkspace on the stack (host).
 AnchorSurvey survey_anchors(const PairSurvey& pairs, const MdsCoordinates& commanded, const ShapeRefinementConfig& config,
                             ShapeRefiner& refiner);
 

@@ -41,14 +41,15 @@ uint32_t PairAccumulator::min_count(const bool* among) const {
 }
 
 void PairAccumulator::clear() {
-  for (auto& row : pairs_) {
-    for (Pair& p : row) p = Pair{};
-  }
+  for (Pair& p : pairs_) p = Pair{};
   dropped_ = 0;
 }
 
 void PairAccumulator::to_survey(PairSurvey& out) const {
-  out = PairSurvey{};
+  // Field by field: no 2 kB temporary on the caller's stack.
+  for (int i = 0; i < kMaxMdsAnchors; ++i) {
+    for (int j = 0; j < kMaxMdsAnchors; ++j) out.distance_m[i][j] = out.std_m[i][j] = 0.0f;
+  }
   out.n = config_.anchors;
   for (int i = 0; i < config_.anchors; ++i) {
     for (int j = i + 1; j < config_.anchors; ++j) {

@@ -40,10 +40,20 @@ class PairAccumulator {
     float mean = 0.0f;  // Welford (stable in float: ranges of metres, spread of centimetres)
     float m2 = 0.0f;
   };
-  Pair& at(int i, int j) { return i < j ? pairs_[i][j] : pairs_[j][i]; }
-  const Pair& at(int i, int j) const { return i < j ? pairs_[i][j] : pairs_[j][i]; }
+  // The unordered pairs only (the upper triangle, row by row): 120 × 12 B for 16 anchors.
+  static constexpr int kPairs = kMaxMdsAnchors * (kMaxMdsAnchors - 1) / 2;
+  static int index(int i, int j) {
+    if (i > j) {
+      const int t = i;
+      i = j;
+      j = t;
+    }
+    return i * (2 * kMaxMdsAnchors - i - 1) / 2 + (j - i - 1);
+  }
+  Pair& at(int i, int j) { return pairs_[index(i, j)]; }
+  const Pair& at(int i, int j) const { return pairs_[index(i, j)]; }
   PairAccumulatorConfig config_;
-  Pair pairs_[kMaxMdsAnchors][kMaxMdsAnchors] = {};
+  Pair pairs_[kPairs] = {};
   uint32_t dropped_ = 0;
 };
 

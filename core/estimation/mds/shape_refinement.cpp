@@ -291,8 +291,31 @@ int ShapeRefiner::worst_pair(int* wa, int* wb) const {
   return found;
 }
 
+namespace {
+
+// Field by field: `out = ShapeResult{}` may build a 1 kB temporary on the stack.
+void reset(ShapeResult& out) {
+  out.status = ShapeStatus::BadInput;
+  out.coordinates.resize(0, 3);
+  for (int i = 0; i < kMaxMdsAnchors; ++i) {
+    out.covariance[i].setZero();
+    out.surveyed[i] = false;
+    for (int j = 0; j < kMaxMdsAnchors; ++j) out.pair_rejected[i][j] = false;
+  }
+  out.rejected_pairs = out.used_pairs = out.iterations = 0;
+  out.rms_normalized_residual = 0.0f;
+}
+
+}  // namespace
+
 ShapeResult ShapeRefiner::finish() {
   ShapeResult out;
+  finish(out);
+  return out;
+}
+
+void ShapeRefiner::finish(ShapeResult& out) {
+  reset(out);
   const int n = pairs_.n, d = config_.dims, P = n * d;
   out.coordinates = x_;
   out.iterations = iterations_;
@@ -304,7 +327,7 @@ ShapeResult ShapeRefiner::finish() {
   }
   if (!rigid()) {
     out.status = ShapeStatus::NotRigid;
-    return out;
+    return;
   }
   // Inverse normal matrix, one column at a time (only each anchor's diagonal block is kept).
   const float c = build_gauge();
@@ -336,15 +359,22 @@ ShapeResult ShapeRefiner::finish() {
   out.used_pairs = m;
   out.rms_normalized_residual = m > 0 ? std::sqrt(ss / static_cast<float>(m)) : 0.0f;
   out.status = ShapeStatus::Ok;
-  return out;
 }
 
 ShapeResult ShapeRefiner::refine(const PairSurvey& pairs, const MdsCoordinates& start, const ShapeRefinementConfig& config) {
   ShapeResult out;
-  out.status = begin(pairs, start, config);
-  if (out.status != ShapeStatus::Ok) {
+  refine(pairs, start, config, out);
+  return out;
+}
+
+void ShapeRefiner::refine(const PairSurvey& pairs, const MdsCoordinates& start, const ShapeRefinementConfig& config,
+                          ShapeResult& out) {
+  const ShapeStatus status = begin(pairs, start, config);
+  if (status != ShapeStatus::Ok) {
+    reset(out);
+    out.status = status;
     out.coordinates = start;
-    return out;
+    return;
   }
   fit();
   while (rejected_count_ < config_.max_rejected_pairs) {
@@ -371,13 +401,17 @@ ShapeResult ShapeRefiner::refine(const PairSurvey& pairs, const MdsCoordinates& 
     }
     ++rejected_count_;
   }
-  return finish();
+  finish(out);
 }
 
 bool resolve_reflection(ShapeResult& shape, const MdsCoordinates& commanded, int dims) {
+  AlignmentPoint pts[kMaxMdsAnchors];
+  return resolve_reflection(shape, commanded, dims, pts);
+}
+
+bool resolve_reflection(ShapeResult& shape, const MdsCoordinates& commanded, int dims, AlignmentPoint* pts) {
   const int n = static_cast<int>(shape.coordinates.rows());
   if (commanded.rows() != n || n > kMaxMdsAnchors) return false;
-  AlignmentPoint pts[kMaxMdsAnchors];
   for (int i = 0; i < n; ++i) {
     pts[i].source = shape.coordinates.row(i).transpose();
     pts[i].target = commanded.row(i).transpose();

@@ -68,11 +68,14 @@ class ShapeRefiner {
  public:
   // The whole refinement: begin, iterate to convergence, reject, repeat, finish.
   ShapeResult refine(const PairSurvey& pairs, const MdsCoordinates& start, const ShapeRefinementConfig& config);
+  // The same into `out` (no 1 kB result on the caller's stack: the MCU's).
+  void refine(const PairSurvey& pairs, const MdsCoordinates& start, const ShapeRefinementConfig& config, ShapeResult& out);
 
   // The steps, for callers that spread the work over time (and for the instruction bench).
   ShapeStatus begin(const PairSurvey& pairs, const MdsCoordinates& start, const ShapeRefinementConfig& config);
   bool iterate();        // one LM iteration; false once converged (step below tolerance or no decrease)
   ShapeResult finish();  // covariance and result of the current shape
+  void finish(ShapeResult& out);
 
  private:
   using Square = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxShapeParameters, kMaxShapeParameters>;
@@ -112,5 +115,8 @@ float pair_distance(const MdsCoordinates& x, int i, int j, int dims);
 // reflection is resolved and the shape carries the commanded orientation. Only surveyed anchors
 // are used. Returns false when fewer than dims of them remain or they are degenerate.
 bool resolve_reflection(ShapeResult& shape, const MdsCoordinates& commanded, int dims);
+// The same with the alignment's points in `scratch` (kMaxMdsAnchors of them; 1.1 kB off the stack).
+struct AlignmentPoint;
+bool resolve_reflection(ShapeResult& shape, const MdsCoordinates& commanded, int dims, AlignmentPoint* scratch);
 
 }  // namespace landloc::est

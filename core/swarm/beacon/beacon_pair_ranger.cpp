@@ -35,25 +35,26 @@ int BeaconPairRanger::on_beacon(uint8_t src_id, const Beacon& beacon, PairRange*
   for (uint8_t k = 0; k < beacon.entry_count && k < kMaxBeaconPeers; ++k) {
     const int a = static_cast<int>(beacon.entries[k].peer_id) - config_.first_ad_id;
     if (a < 0 || a >= m || a == b) continue;
-    b2.named[a].valid = true;
-    b2.named[a].seq = beacon.entries[k].peer_seq;
-    b2.named[a].rx = beacon.entries[k].rx_timestamp;
+    b2.named_mask = static_cast<uint16_t>(b2.named_mask | (1u << a));
+    b2.named_seq[a] = beacon.entries[k].peer_seq;
+    b2.named_rx_low[a] = static_cast<uint32_t>(beacon.entries[k].rx_timestamp);
+    b2.named_rx_high[a] = static_cast<uint8_t>(beacon.entries[k].rx_timestamp >> 32);
   }
   int n = 0;
   for (int a = 0; a < m; ++a) {
-    if (!b2.named[a].valid) continue;
+    if (!b2.names(a)) continue;
     // b2 names a2; a2 names b1; b1 names a1.
-    const Kept* a2 = kept(a, b2.named[a].seq);
-    const Kept* b1 = a2 != nullptr && a2->named[b].valid ? kept(b, a2->named[b].seq) : nullptr;
-    const Kept* a1 = b1 != nullptr && b1->named[a].valid ? kept(a, b1->named[a].seq) : nullptr;
+    const Kept* a2 = kept(a, b2.named_seq[a]);
+    const Kept* b1 = a2 != nullptr && a2->names(b) ? kept(b, a2->named_seq[b]) : nullptr;
+    const Kept* a1 = b1 != nullptr && b1->names(a) ? kept(a, b1->named_seq[a]) : nullptr;
     if (a1 == nullptr) {
       ++counters_.open;
       continue;
     }
     uint32_t ra = 0, da = 0, db = 0, rb = 0;
     float tof_ticks = 0.0f;
-    const bool ok = interval(a2->named[b].rx, a1->tx, &ra) && interval(a2->tx, a2->named[b].rx, &da) &&
-                    interval(b1->tx, b1->named[a].rx, &db) && interval(b2.named[a].rx, b1->tx, &rb) &&
+    const bool ok = interval(a2->rx(b), a1->tx, &ra) && interval(a2->tx, a2->rx(b), &da) &&
+                    interval(b1->tx, b1->rx(a), &db) && interval(b2.rx(a), b1->tx, &rb) &&
                     uwb::ds_twr_tof_ticks(ra, db, rb, da, &tof_ticks);
     const float d = uwb::ticks_to_metres(tof_ticks);
     if (!ok || !(d >= -1.0f && d <= config_.max_range_m)) {

@@ -50,17 +50,21 @@ class BeaconPairRanger {
   const BeaconPairRangerCounters& counters() const { return counters_; }
 
  private:
-  struct Heard {
-    bool valid = false;
-    uint8_t seq = 0;
-    uint64_t rx = 0;  // sender's clock
-  };
+  // One kept beacon: its TX time and what it names, packed (a 40-bit time as low 32 + high 8
+  // bits, no padding per entry): 112 B, 5.4 kB for 16 ADs × kKept (was 13 kB with a padded
+  // {valid, seq, uint64} per entry).
   struct Kept {
     bool valid = false;
     uint8_t seq = 0;
+    uint16_t named_mask = 0;  // bit a: names AD a
+    uint8_t named_seq[kMaxBeaconAnchors] = {};
+    uint8_t named_rx_high[kMaxBeaconAnchors] = {};
+    uint32_t named_rx_low[kMaxBeaconAnchors] = {};  // sender's clock
     uint64_t tx = 0;
-    Heard named[kMaxBeaconAnchors];  // by AD index
+    bool names(int a) const { return (named_mask >> a) & 1u; }
+    uint64_t rx(int a) const { return (static_cast<uint64_t>(named_rx_high[a]) << 32) | named_rx_low[a]; }
   };
+  static_assert(kMaxBeaconAnchors <= 16, "named_mask holds 16 ADs");
   static constexpr int kKept = 3;  // the last beacons per AD: a lost one in between still closes
   const Kept* kept(int ad, uint8_t seq) const;
   bool interval(uint64_t later, uint64_t earlier, uint32_t* out) const;

@@ -30,8 +30,8 @@ const char* to_string(SurveyStatus status) {
   return "?";
 }
 
-SelfSurvey::SelfSurvey(const SelfSurveyConfig& config)
-    : config_(config), ranger_(ranger_config(config)), pairs_(accumulator_config(config)) {}
+SelfSurvey::SelfSurvey(const SelfSurveyConfig& config, SelfSurveyWorkspace& work)
+    : config_(config), work_(work), ranger_(ranger_config(config)), pairs_(accumulator_config(config)) {}
 
 void SelfSurvey::on_beacon_heard(uint8_t src_id, const Beacon& beacon) {
   const int i = static_cast<int>(src_id) - config_.first_ad_id;
@@ -46,24 +46,26 @@ void SelfSurvey::on_beacon_heard(uint8_t src_id, const Beacon& beacon) {
 
 void SelfSurvey::restart() {
   pairs_.clear();
-  ranger_ = BeaconPairRanger(ranger_config(config_));  // no exchange spans the two geometries
+  resume();  // no exchange spans the two geometries
   for (bool& h : heard_) h = false;
 }
 
+void SelfSurvey::resume() { ranger_ = BeaconPairRanger(ranger_config(config_)); }
+
 bool SelfSurvey::shape(const float reference_xy_m[][2], est::AnchorSurvey& out) {
   const int m = config_.anchors;
-  pairs_.to_survey(survey_);
+  pairs_.to_survey(work_.pairs);
   est::MdsCoordinates reference(m, 3);
   for (int i = 0; i < m; ++i) reference.row(i) << reference_xy_m[i][0], reference_xy_m[i][1], 0.0f;
   est::ShapeRefinementConfig rc = config_.refinement;
   rc.dims = 2;  // hovering at one height, or landed on the floor
-  out = est::survey_anchors(survey_, reference, rc, refiner_);
+  est::survey_anchors(work_.pairs, reference, rc, work_.refiner, work_.survey, out);
   return out.shape.status == est::ShapeStatus::Ok;
 }
 
 SurveyStatus SelfSurvey::solve_takeoff(const float layout_xy_m[][2], SurveySolution& out) {
   out = SurveySolution{};
-  est::AnchorSurvey& s = shape_;
+  est::AnchorSurvey& s = work_.shape;
   if (!shape(layout_xy_m, s)) return out.status = SurveyStatus::TooFewPairs;
   for (int i = 0; i < config_.anchors; ++i) {
     out.solved[i] = s.shape.surveyed[i];
@@ -77,15 +79,22 @@ SurveyStatus SelfSurvey::solve_takeoff(const float layout_xy_m[][2], SurveySolut
   return out.status = SurveyStatus::Ok;
 }
 
-SurveySolution SelfSurvey::solve_landed(const float commanded_xy_m[][2], const float* estimate_std_m) {
-  SurveySolution out;
-  est::AnchorSurvey& s = shape_;
+const SurveySolution& SelfSurvey::solve_landed(const float commanded_xy_m[][2], const float* estimate_std_m) {
+  solve_landed(commanded_xy_m, estimate_std_m, solution_);
+  return solution_;
+}
+
+// Into the kept solution: the previous one is overwritten (its version is remembered in version_).
+void SelfSurvey::solve_landed(const float commanded_xy_m[][2], const float* estimate_std_m, SurveySolution& out) {
+  out = SurveySolution{};
+  out.version = version_;  // a failed solve keeps the last good version number (positions cleared)
+  est::AnchorSurvey& s = work_.shape;
   if (!shape(commanded_xy_m, s)) {
     out.status = SurveyStatus::TooFewPairs;
-    return out;
+    return;
   }
   const int m = config_.anchors;
-  est::AlignmentPoint* points = points_;
+  est::AlignmentPoint* points = work_.points;
   for (int i = 0; i < m; ++i) {
     const float sd = estimate_std_m != nullptr && estimate_std_m[i] > 0.0f ? estimate_std_m[i] : config_.estimate_std_m;
     const float v = sd * sd;
@@ -100,7 +109,7 @@ SurveySolution SelfSurvey::solve_landed(const float commanded_xy_m[][2], const f
   const est::ProcrustesResult a = est::weighted_procrustes(points, m, pc);
   if (a.status != est::ProcrustesStatus::Ok) {
     out.status = SurveyStatus::NoAlignment;
-    return out;
+    return;
   }
   for (int i = 0; i < m; ++i) {
     out.solved[i] = s.shape.surveyed[i];
@@ -113,8 +122,6 @@ SurveySolution SelfSurvey::solve_landed(const float commanded_xy_m[][2], const f
   out.alignment_rms_m = a.rms_residual_m;
   out.version = ++version_;
   out.status = SurveyStatus::Ok;
-  solution_ = out;
-  return out;
 }
 
 }  // namespace landloc::swarm

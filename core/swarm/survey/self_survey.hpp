@@ -13,9 +13,12 @@
 //    its reflection resolved by the commanded landing layout, aligned by weighted Procrustes onto
 //    every AD's own landed estimate as its beacon announces it (weighted_procrustes.hpp: an AD
 //    whose estimate disagrees is gated out). Each solve bumps the solution's version.
-// Storage: ≈ 12 kB pair ranger + 3 kB averages + ≈ 19 kB refiner + 4 kB solve; give the
-// instance static storage on the MCU; no heap. (survey_anchors' classical MDS still keeps its
-// workspace on the stack: the port does not run the survey yet.)
+// Storage (issue 15, item 5; sizes for 16 ADs on the Cortex-M4, tests SelfSurvey.FitsACrazyflie):
+// the instance holds what persists — the pair ranger's kept beacons (5.4 kB), the pair averages
+// (1.4 kB), the ADs' announced estimates and the last solution — ≈ 7.3 kB; the solve's
+// workspace (the refiner's normal matrix and factor, MDS scratch, the shape, the alignment's
+// points: ≈ 27 kB) is the caller's SelfSurveyWorkspace, static, one per drone (shared by every
+// SelfSurvey that solves at a different time). No heap.
 #pragma once
 
 #include <cstdint>
@@ -61,13 +64,25 @@ struct SurveySolution {
   float alignment_rms_m = 0.0f;
 };
 
+// The solve's scratch (static storage on the MCU; see the storage note above).
+struct SelfSurveyWorkspace {
+  est::ShapeRefiner refiner;
+  est::AnchorSurveyWorkspace survey;
+  est::PairSurvey pairs;
+  est::AnchorSurvey shape;  // the shape with its covariances
+  est::AlignmentPoint points[est::kMaxMdsAnchors];
+};
+
 class SelfSurvey final : public BeaconRangeObserver {
  public:
-  explicit SelfSurvey(const SelfSurveyConfig& config);
+  SelfSurvey(const SelfSurveyConfig& config, SelfSurveyWorkspace& work);
   void on_beacon_range(const BeaconRange& range) override { (void)range; }  // pairs come from the beacons
   void on_beacon_heard(uint8_t src_id, const Beacon& beacon) override;
   // Restart the average (the ranges so far belong to another geometry, e.g. the hover).
   void restart();
+  // Keep the averages, drop the kept beacons (serving resumes between survey windows: no exchange
+  // spans a pause).
+  void resume();
   uint32_t min_pair_count() const { return pairs_.min_count(); }
   const est::PairAccumulator& pairs() const { return pairs_; }
   const BeaconPairRanger& ranger() const { return ranger_; }
@@ -77,20 +92,18 @@ class SelfSurvey final : public BeaconRangeObserver {
   // `estimate_std_m` per AD the 1σ of the position its beacon announces (nullptr: the config's
   // estimate_std_m for all) — an AD that still stands where an earlier survey put it is known to
   // a few cm, one that has just flown there by dead reckoning to ≈ 0.15 m.
-  SurveySolution solve_landed(const float commanded_xy_m[][2], const float* estimate_std_m = nullptr);
+  // Returns solution(), kept also when the solve fails: its status says so, positions cleared,
+  // version the last good one's.
+  const SurveySolution& solve_landed(const float commanded_xy_m[][2], const float* estimate_std_m = nullptr);
   const SurveySolution& solution() const { return solution_; }
 
  private:
   bool shape(const float reference_xy_m[][2], est::AnchorSurvey& out);
+  void solve_landed(const float commanded_xy_m[][2], const float* estimate_std_m, SurveySolution& out);
   SelfSurveyConfig config_;
+  SelfSurveyWorkspace& work_;
   BeaconPairRanger ranger_;
   est::PairAccumulator pairs_;
-  est::ShapeRefiner refiner_;
-  est::PairSurvey survey_;
-  // The solve's large temporaries live here, not on the caller's stack (the Loco deck task's
-  // 1.8 kB, ports/crazyflie): the shape with its covariances, the alignment's points.
-  est::AnchorSurvey shape_;
-  est::AlignmentPoint points_[est::kMaxMdsAnchors];
   bool heard_[kMaxBeaconAnchors] = {};
   float announced_m[kMaxBeaconAnchors][3] = {};  // each AD's own estimate, from its beacons
   SurveySolution solution_{};

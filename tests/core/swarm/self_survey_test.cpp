@@ -3,6 +3,8 @@
 // (BeaconPairRanger), and SelfSurvey's take-off and landed solutions — a dead AD, an AD whose own
 // estimate is 1 m wrong, the reflection for the layouts the scenarios use, 10 % beacon loss.
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -104,9 +106,10 @@ struct Swarm {
   explicit Swarm(int m) {
     SelfSurveyConfig c;
     c.anchors = static_cast<uint8_t>(m);
-    for (int i = 0; i < m; ++i) own.push_back(std::make_unique<SelfSurvey>(c));
+    for (int i = 0; i < m; ++i) own.push_back(std::make_unique<SelfSurvey>(c, *work));
     for (auto& s : own) ptr.push_back(s.get());
   }
+  std::unique_ptr<SelfSurveyWorkspace> work = std::make_unique<SelfSurveyWorkspace>();  // shared: they solve in turn
   std::vector<std::unique_ptr<SelfSurvey>> own;
   std::vector<SelfSurvey*> ptr;
 };
@@ -187,7 +190,8 @@ SurveySolution landed(std::vector<Xy> truth, std::vector<Xy> estimates, int dead
   if (dead >= 0) air.kill(dead);
   SelfSurveyConfig c;
   c.anchors = static_cast<uint8_t>(m);
-  SelfSurvey survey(c);
+  const auto work = std::make_unique<SelfSurveyWorkspace>();
+  SelfSurvey survey(c, *work);
   std::vector<SelfSurvey*> ptr(m, nullptr);
   ptr[listener] = &survey;
   // The estimates ride in the beacons' position field: give the air a separate pass for them.
@@ -255,12 +259,65 @@ TEST(SelfSurvey, ReflectionResolvedForEveryScenarioLayout) {
 
 TEST(SelfSurvey, NoPairsNoSolution) {
   SelfSurveyConfig c;
-  SelfSurvey s(c);
+  const auto work = std::make_unique<SelfSurveyWorkspace>();
+  SelfSurvey s(c, *work);
   float cmd[16][2];
   to_layout(kTargets, cmd);
   EXPECT_EQ(s.solve_landed(cmd).status, SurveyStatus::TooFewPairs);
   SurveySolution t;
   EXPECT_EQ(s.solve_takeoff(cmd, t), SurveyStatus::TooFewPairs);
+}
+
+// Issue 15, item 4: every solve that succeeds is a new version (what the ADs put in their polls);
+// the survey goes on over pauses (resume: averages kept, kept beacons dropped) and a solve after
+// more ranges moves the positions by little.
+TEST(SelfSurvey, EverySolveIsANewVersionAndTheSurveyGoesOnAfterAPause) {
+  BeaconAir air(kTargets, 8, 0.01, 0.06, 0.05);
+  Swarm s(4);
+  const auto announce = [&s] {  // the ADs' estimates, as their beacons would carry them (the air's carry 0)
+    for (int i = 0; i < 4; ++i) {
+      Beacon b;
+      b.seq = 255;  // names nothing: only the position is taken
+      b.position_mm[0] = static_cast<int16_t>(std::lround(1000 * kTargets[i].x));
+      b.position_mm[1] = static_cast<int16_t>(std::lround(1000 * kTargets[i].y));
+      s.ptr[0]->on_beacon_heard(static_cast<uint8_t>(i), b);
+    }
+  };
+  for (int k = 0; k < 300; ++k) air.cycle(s.ptr);
+  announce();
+  float cmd[16][2];
+  to_layout(kTargets, cmd);
+  const SurveySolution first = s.ptr[0]->solve_landed(cmd);
+  ASSERT_EQ(first.status, SurveyStatus::Ok);
+  const uint32_t before = s.ptr[0]->min_pair_count();
+  s.ptr[0]->resume();
+  for (int k = 0; k < 300; ++k) air.cycle(s.ptr);
+  announce();
+  EXPECT_GE(s.ptr[0]->min_pair_count(), before + 500);  // two exchanges per pair and cycle, a few lost
+  const SurveySolution second = s.ptr[0]->solve_landed(cmd);
+  ASSERT_EQ(second.status, SurveyStatus::Ok);
+  EXPECT_EQ(second.version, first.version + 1);
+  for (int i = 0; i < 4; ++i) {
+    // The static biases stay what they were: the shape moves by the averaging noise only.
+    EXPECT_LT(std::hypot(second.position_m[i][0] - first.position_m[i][0], second.position_m[i][1] - first.position_m[i][1]), 0.01)
+        << i;
+  }
+  s.ptr[0]->restart();  // another geometry: nothing averaged, no solution, the version stays
+  const SurveySolution none = s.ptr[0]->solve_landed(cmd);
+  EXPECT_EQ(none.status, SurveyStatus::TooFewPairs);
+  EXPECT_EQ(none.version, second.version);
+}
+
+// Issue 15, item 5: the instance holds what persists, a few kB for 16 ADs; the solve's scratch is
+// the caller's (static on the MCU). Host sizes (the Cortex-M4's are a few bytes smaller:
+// 4-byte pointers; README "Self-surveying" has both).
+TEST(SelfSurvey, TheInstanceFitsACrazyflieAndTheWorkspaceIsTheCallers) {
+  EXPECT_LE(sizeof(SelfSurvey), 8u * 1024u);
+  EXPECT_LE(sizeof(BeaconPairRanger), 5600u);
+  EXPECT_LE(sizeof(est::PairAccumulator), 1500u);
+  EXPECT_LE(sizeof(SelfSurveyWorkspace), 36u * 1024u);
+  std::printf("SelfSurvey %zu B (ranger %zu, averages %zu), SelfSurveyWorkspace %zu B (refiner %zu)\n", sizeof(SelfSurvey),
+              sizeof(BeaconPairRanger), sizeof(est::PairAccumulator), sizeof(SelfSurveyWorkspace), sizeof(est::ShapeRefiner));
 }
 
 }  // namespace
