@@ -80,7 +80,7 @@ TEST(SelfSurveyingMission, TheSurveyGoesOnWhileServingAndTheMdsTakeEveryVersion)
   c.circle_duration_s = 12.0;
   const sim::MissionResult r = sim::run_mission(c);
   ASSERT_TRUE(r.error.empty()) << r.error;
-  EXPECT_GE(r.survey_updates, 3);  // ≈ 20 s of serving
+  ASSERT_GE(r.survey_updates, 3);  // ≈ 20 s of serving
   EXPECT_GT(r.survey_update_max_m, 0.0);
   EXPECT_LT(r.survey_update_max_m, 0.01);
   for (const auto& md : r.mds) EXPECT_GE(md.anchor_versions, 4u * (r.survey_updates - 1));  // every AD's, but a last one unseen
