@@ -7,7 +7,7 @@
 //   flip position (within the signed bytes) XORed with the mask;  bit 2: the same again through
 //   the beacon path (core/swarm/beacon/beacon_auth.hpp: open_encoded, then decode_beacon) on a
 //   second receiver;  bit 3: the same again through the broadcast DS-TWR path
-//   (core/swarm/broadcast_twr/broadcast_auth.hpp: open_broadcast, then the response or final
+//   (core/swarm/broadcast_twr/broadcast_auth.hpp: open_broadcast, then the response or poll
 //   decoder, as the frame's type byte says; 0x0A for any other type) on a third receiver, and
 //   the frame once through open_broadcast without security.
 // Properties checked besides "no crash, no UB" (each traps on violation):
@@ -21,7 +21,7 @@
 // - Beacon path: an accepted beacon was flagged (type 0x88), its tag confirms, and it is what
 //   decode_beacon reads from the frame with the flag cleared and the trailer removed; the same
 //   replay and flip properties hold.
-// - Broadcast path: an accepted response or final was flagged (0x8A / 0x8B), its tag confirms,
+// - Broadcast path: an accepted response or poll was flagged (0x8A / 0x89), its tag confirms,
 //   and the plain copy is the frame with the flag cleared, the trailer removed and the FCS kept;
 //   a rejection is counted once, NotOurs never; replay and flip as above. Without security only
 //   an unflagged frame of the type is ours, copied unchanged.
@@ -99,20 +99,20 @@ swarm::BeaconOpen open_beacon_checked(uwb::FrameAuth& rx, const uint8_t* data, s
   return r;
 }
 
-// The broadcast type a frame is opened as: its own when it is a response or a final (flagged or
+// The broadcast type a frame is opened as: its own when it is a response or a poll (flagged or
 // not), the response otherwise (then NotOurs).
 uint8_t broadcast_type_of(const std::vector<uint8_t>& frame) {
   const uint8_t t = frame.size() > 3 ? static_cast<uint8_t>(frame[3] & ~uwb::kAuthFlag) : 0;
-  return t == swarm::kBroadcastFinalType ? t : swarm::kBroadcastResponseType;
+  return t == swarm::kBroadcastPollType ? t : swarm::kBroadcastResponseType;
 }
 
 // Runs the type's decoder on an opened frame (its verdict is the role's business; it must not
 // read past the frame) and returns whether it decoded.
 bool decode_broadcast(uint8_t type, const uint8_t* plain, size_t length) {
   uint8_t src = 0, dst = 0;
-  if (type == swarm::kBroadcastFinalType) {
-    swarm::BroadcastFinal f;
-    return swarm::decode_broadcast_final(plain, length, &src, &f) == swarm::BroadcastDecodeStatus::Ok;
+  if (type == swarm::kBroadcastPollType) {
+    swarm::BroadcastPoll p;
+    return swarm::decode_broadcast_poll(plain, length, &src, &p) == swarm::BroadcastDecodeStatus::Ok;
   }
   swarm::BroadcastResponse r;
   return swarm::decode_broadcast_response(plain, length, &src, &dst, &r) == swarm::BroadcastDecodeStatus::Ok;

@@ -167,19 +167,16 @@ Seeds frame_auth_seeds() {
   s.emplace_back("gen_beacon_sealed.bin", beacon_seed(&tx, 5, 0, 0));
   s.emplace_back("gen_beacon_sealed_flipped.bin", beacon_seed(&tx, 6, 9, 0x01));
   s.emplace_back("gen_beacon_plain.bin", beacon_seed(nullptr, 4, 0, 0));
-  // Broadcast DS-TWR (mode bit 3: the broadcast path): a response and a 4-AD final, sealed, then
-  // flipped, replayed, plain (MissingTag with security, ours without) and cut short.
-  const auto broadcast_seed = [&](bool final_frame, bool seal, uint8_t mode, uint8_t at, uint8_t mask, size_t cut) {
+  // Chained broadcast DS-TWR (mode bit 3: the broadcast path): a response and a poll (which
+  // closes the MD's previous round, so it is sealed too), sealed, then flipped, plain (MissingTag
+  // with security, ours without) and cut short.
+  const auto broadcast_seed = [&](bool poll_frame, bool seal, uint8_t mode, uint8_t at, uint8_t mask, size_t cut) {
     Bytes b(uwb::kMaxFrameLength, 0);
     size_t n = 0;
-    if (final_frame) {
-      swarm::BroadcastFinal f;
-      f.seq = 41;
-      f.poll_tx = 0xFFFFFFFF00ull;
-      f.final_tx = 0x0000123456ull;
-      f.entry_count = 4;
-      for (uint8_t i = 0; i < 4; ++i) f.entries[i] = {i, 0x00000AB000ull + 997u * i};
-      n = swarm::encode_broadcast_final(f, 12, b.data(), b.size());
+    if (poll_frame) {
+      swarm::BroadcastPoll p;
+      p.seq = 41;
+      n = swarm::encode_broadcast_poll(p, 12, b.data(), b.size());
     } else {
       swarm::BroadcastResponse r;
       r.seq = 41;
@@ -187,7 +184,8 @@ Seeds frame_auth_seeds() {
       r.position_mm[1] = 2000;
       r.position_mm[2] = 30;
       r.last_seq = 40;
-      r.last_range_mm = 2718;
+      r.last_db = 0x0004A000u;
+      r.last_rb = 0xFFFFF00000ull;  // near the 40-bit wrap
       n = swarm::encode_broadcast_response(r, 2, 12, b.data(), b.size());
     }
     if (n == 0) std::abort();
@@ -200,8 +198,8 @@ Seeds frame_auth_seeds() {
   s.emplace_back("gen_broadcast_response_sealed.bin", broadcast_seed(false, true, 9, 0, 0, 0));
   s.emplace_back("gen_broadcast_response_flipped.bin", broadcast_seed(false, true, 10, 5, 0x40, 0));
   s.emplace_back("gen_broadcast_response_plain.bin", broadcast_seed(false, false, 9, 0, 0, 0));
-  s.emplace_back("gen_broadcast_final_sealed.bin", broadcast_seed(true, true, 11, 30, 0x01, 0));
-  s.emplace_back("gen_broadcast_final_truncated.bin", broadcast_seed(true, true, 8, 0, 0, 9));
+  s.emplace_back("gen_broadcast_poll_sealed.bin", broadcast_seed(true, true, 11, 4, 0x01, 0));
+  s.emplace_back("gen_broadcast_poll_truncated.bin", broadcast_seed(true, true, 8, 0, 0, 9));
   return s;
 }
 
