@@ -43,35 +43,34 @@ struct SBox {
 constexpr SBox kSBox{};
 static_assert(kSBox.v[0x00] == 0x63 && kSBox.v[0x53] == 0xED, "S-box: FIPS-197 Figure 7 entries");
 
-void add_round_key(uint8_t* s, const uint8_t* k) {
-  for (int i = 0; i < 16; ++i) s[i] = static_cast<uint8_t>(s[i] ^ k[i]);
-}
-
-void sub_bytes(uint8_t* s) {
-  for (int i = 0; i < 16; ++i) s[i] = kSBox.v[s[i]];
-}
-
-// State byte (row r, column c) is s[r + 4c] (FIPS-197 §3.4); row r rotates left by r.
-void shift_rows(uint8_t* s) {
-  uint8_t t = s[1];
-  s[1] = s[5]; s[5] = s[9]; s[9] = s[13]; s[13] = t;
-  t = s[2]; s[2] = s[10]; s[10] = t;
-  t = s[6]; s[6] = s[14]; s[14] = t;
-  t = s[3];
-  s[3] = s[15]; s[15] = s[11]; s[11] = s[7]; s[7] = t;
-}
-
-// Each column times {03}x^3 + {01}x^2 + {01}x + {02} (FIPS-197 §5.1.3), with xtime only.
-void mix_columns(uint8_t* s) {
-  for (int c = 0; c < 4; ++c) {
-    uint8_t* col = s + 4 * c;
-    const uint8_t a0 = col[0], a1 = col[1], a2 = col[2], a3 = col[3];
-    const uint8_t all = static_cast<uint8_t>(a0 ^ a1 ^ a2 ^ a3);
-    col[0] = static_cast<uint8_t>(a0 ^ all ^ xtime(static_cast<uint8_t>(a0 ^ a1)));
-    col[1] = static_cast<uint8_t>(a1 ^ all ^ xtime(static_cast<uint8_t>(a1 ^ a2)));
-    col[2] = static_cast<uint8_t>(a2 ^ all ^ xtime(static_cast<uint8_t>(a2 ^ a3)));
-    col[3] = static_cast<uint8_t>(a3 ^ all ^ xtime(static_cast<uint8_t>(a3 ^ a0)));
+// One round of SubBytes, ShiftRows and MixColumns as table look-ups on 32-bit columns (the
+// standard's §5.1 steps combined; the "T-table" form FIPS-197's authors describe in The Design of
+// Rijndael §4.2): column word = row 0 in the top byte. kTe[x] = (02·S[x], 01·S[x], 01·S[x], 03·S[x]);
+// rows 1–3 use the same table rotated right by 8, 16, 24 bits. 1 kB of flash, and on the Cortex-M4
+// about a quarter of the byte-wise rounds' instructions.
+struct TeTable {
+  uint32_t v[256] = {};
+  constexpr TeTable() {
+    for (int i = 0; i < 256; ++i) {
+      const uint8_t sb = kSBox.v[i];
+      const uint8_t s2 = xtime(sb);
+      const uint8_t s3 = static_cast<uint8_t>(s2 ^ sb);
+      v[i] = (uint32_t{s2} << 24) | (uint32_t{sb} << 16) | (uint32_t{sb} << 8) | uint32_t{s3};
+    }
   }
+};
+constexpr TeTable kTe{};
+static_assert(kTe.v[0x00] == 0xC66363A5u, "T-table: 02·63, 63, 63, 03·63");
+
+constexpr uint32_t ror(uint32_t w, int n) { return (w >> n) | (w << (32 - n)); }
+constexpr uint32_t load_be(const uint8_t* p) {
+  return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | uint32_t{p[3]};
+}
+void store_be(uint32_t w, uint8_t* p) {
+  p[0] = static_cast<uint8_t>(w >> 24);
+  p[1] = static_cast<uint8_t>(w >> 16);
+  p[2] = static_cast<uint8_t>(w >> 8);
+  p[3] = static_cast<uint8_t>(w);
 }
 
 }  // namespace
@@ -95,19 +94,34 @@ void Aes128::set_key(const uint8_t key[kAes128KeyLength]) {
 }
 
 void Aes128::encrypt(const uint8_t in[kAesBlockLength], uint8_t out[kAesBlockLength]) const {
-  uint8_t s[16];
-  for (int i = 0; i < 16; ++i) s[i] = in[i];
-  add_round_key(s, round_keys_);
+  const uint8_t* rk = round_keys_;
+  // State byte (row r, column c) is byte r + 4c (FIPS-197 §3.4): column c is the word at 4c.
+  uint32_t s0 = load_be(in) ^ load_be(rk), s1 = load_be(in + 4) ^ load_be(rk + 4);
+  uint32_t s2 = load_be(in + 8) ^ load_be(rk + 8), s3 = load_be(in + 12) ^ load_be(rk + 12);
+  // ShiftRows takes row r of column c from column c + r: output column c reads rows 0–3 of
+  // columns c, c+1, c+2, c+3.
   for (int round = 1; round < 10; ++round) {
-    sub_bytes(s);
-    shift_rows(s);
-    mix_columns(s);
-    add_round_key(s, round_keys_ + 16 * round);
+    rk += kAesBlockLength;
+    const uint32_t t0 = kTe.v[s0 >> 24] ^ ror(kTe.v[(s1 >> 16) & 0xFF], 8) ^ ror(kTe.v[(s2 >> 8) & 0xFF], 16) ^
+                        ror(kTe.v[s3 & 0xFF], 24) ^ load_be(rk);
+    const uint32_t t1 = kTe.v[s1 >> 24] ^ ror(kTe.v[(s2 >> 16) & 0xFF], 8) ^ ror(kTe.v[(s3 >> 8) & 0xFF], 16) ^
+                        ror(kTe.v[s0 & 0xFF], 24) ^ load_be(rk + 4);
+    const uint32_t t2 = kTe.v[s2 >> 24] ^ ror(kTe.v[(s3 >> 16) & 0xFF], 8) ^ ror(kTe.v[(s0 >> 8) & 0xFF], 16) ^
+                        ror(kTe.v[s1 & 0xFF], 24) ^ load_be(rk + 8);
+    const uint32_t t3 = kTe.v[s3 >> 24] ^ ror(kTe.v[(s0 >> 16) & 0xFF], 8) ^ ror(kTe.v[(s1 >> 8) & 0xFF], 16) ^
+                        ror(kTe.v[s2 & 0xFF], 24) ^ load_be(rk + 12);
+    s0 = t0; s1 = t1; s2 = t2; s3 = t3;
   }
-  sub_bytes(s);
-  shift_rows(s);
-  add_round_key(s, round_keys_ + 160);
-  for (int i = 0; i < 16; ++i) out[i] = s[i];
+  // The last round has no MixColumns (FIPS-197 §5.1): S-box and ShiftRows alone.
+  rk += kAesBlockLength;
+  const auto last = [](uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+    return (uint32_t{kSBox.v[a >> 24]} << 24) | (uint32_t{kSBox.v[(b >> 16) & 0xFF]} << 16) |
+           (uint32_t{kSBox.v[(c >> 8) & 0xFF]} << 8) | uint32_t{kSBox.v[d & 0xFF]};
+  };
+  store_be(last(s0, s1, s2, s3) ^ load_be(rk), out);
+  store_be(last(s1, s2, s3, s0) ^ load_be(rk + 4), out + 4);
+  store_be(last(s2, s3, s0, s1) ^ load_be(rk + 8), out + 8);
+  store_be(last(s3, s0, s1, s2) ^ load_be(rk + 12), out + 12);
 }
 
 void Aes128::clear() {

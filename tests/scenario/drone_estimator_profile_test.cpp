@@ -36,7 +36,7 @@ TEST(DroneEstimatorProfile, StockIsReferenceSection4) {
   apply_estimator_profile(est::EstimatorProfile::CrazyflieStock, &c);
   EXPECT_EQ(c.estimator_profile, est::EstimatorProfile::CrazyflieStock);
   EXPECT_FLOAT_EQ(c.mission.range_std_m, 0.25f);     // lpsTwrTag.c
-  EXPECT_FLOAT_EQ(c.flow.reported_std_px, 0.2f);     // 2 raw counts
+  EXPECT_FLOAT_EQ(static_cast<float>(c.flow.reported_std_px), 0.2f);  // 2 raw counts
   EXPECT_FLOAT_EQ(c.estimator.noise.accel_xy_mps2, 0.5f);
   EXPECT_FLOAT_EQ(c.estimator.noise.accel_z_mps2, 1.0f);
   EXPECT_FLOAT_EQ(c.estimator.noise.gyro_rad_s, 0.1f);

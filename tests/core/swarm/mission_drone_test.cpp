@@ -112,7 +112,9 @@ TEST(MissionDrone, ANewVersionSlewsTheAnchorPositionAndAnUnversionedOneIsTakenAs
     EXPECT_GE(handed[0], last_x) << k;
     last_x = handed[0];
     EXPECT_FLOAT_EQ(sink.got.back().anchor_m[0], handed[0]);  // what the estimator gets
-    if (k == 50) EXPECT_NEAR(handed[0], -2.0f + 0.02f * 50 * 0.048f, 1e-4f);  // 4.8 cm of the 10 after 2.4 s
+    if (k == 50) {
+      EXPECT_NEAR(handed[0], -2.0f + 0.02f * 50 * 0.048f, 1e-4f);  // 4.8 cm of the 10 after 2.4 s
+    }
   }
   EXPECT_FLOAT_EQ(handed[0], b[0]);  // arrived (5 s at 2 cm/s) and stays
   EXPECT_EQ(md.counters().new_versions, 1u);
