@@ -22,18 +22,21 @@ from figure_output import InputError
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 import numpy as np
 
-SYSTEMS = ["ideal-landing", "automatic-landing", "self-localizing", "lps"]
+# The paper's four, then the systems beyond it that `reproduce` runs after them.
+SYSTEMS = ["ideal-landing", "automatic-landing", "self-localizing", "lps", "self-surveying"]
 SYSTEM_LABELS = {
     "ideal-landing": "ideal-landing",
     "automatic-landing": "automatic-landing",
     "self-localizing": "self-localizing",
     "lps": "LPS (6 fixed)",
+    "self-surveying": "self-surveying",
 }
 SYSTEM_COLORS = {
     "ideal-landing": "tab:blue",
     "automatic-landing": "tab:orange",
     "self-localizing": "tab:green",
     "lps": "tab:gray",
+    "self-surveying": "tab:purple",
 }
 MD_COUNTS = [4, 8]
 
@@ -43,6 +46,7 @@ PAPER_L_RMSE_CM = {
     ("automatic-landing", 4): 20.0, ("automatic-landing", 8): 24.2,
     ("self-localizing", 4): 27.8, ("self-localizing", 8): 36.4,
     ("lps", 4): None, ("lps", 8): 10.3,
+    ("self-surveying", 4): None, ("self-surveying", 8): None,
 }
 PAPER_LANDING_ERROR_CM = {"automatic-landing": 24.2, "self-localizing": 38.2}
 # Paper §V-B: the range over the systems, per MD count.

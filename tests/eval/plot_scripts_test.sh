@@ -33,16 +33,17 @@ expect_input_error() {  # description, then the command
   if ! grep -q '^error: ' "$work/out.txt"; then fail "$what: no error message"; fi
 }
 
-# The paper's matrix near the paper's values; LPS only with 8 MDs, landing error only for the
-# landing systems, ASL latency only for self-localizing.
+# The paper's matrix near the paper's values, then the self-surveying rows `reproduce` adds; LPS
+# only with 8 MDs, landing error only for the landing systems, ASL latency only for the two that
+# localize themselves.
 "$py" - "$work/results.json" <<'PY' || fail "could not write results.json"
 import json, sys
 def ms(mean, std):
     return {"mean": mean, "std": std}
 l_rmse = {("ideal-landing", 4): 0.16, ("ideal-landing", 8): 0.20, ("automatic-landing", 4): 0.21,
           ("automatic-landing", 8): 0.25, ("self-localizing", 4): 0.29, ("self-localizing", 8): 0.37,
-          ("lps", 8): 0.10}
-landing = {"automatic-landing": 0.25, "self-localizing": 0.39}
+          ("lps", 8): 0.10, ("self-surveying", 4): 0.11, ("self-surveying", 8): 0.11}
+landing = {"automatic-landing": 0.25, "self-localizing": 0.39, "self-surveying": 0.07}
 rows = []
 for (system, mds), l in l_rmse.items():
     rows.append({"system": system, "mission_drones": mds, "repetitions": 5,
@@ -50,7 +51,7 @@ for (system, mds), l in l_rmse.items():
                  "landing_error_m": ms(landing[system], 0.05) if system in landing else None,
                  "shift_m": ms(0.8 * l, 0.02), "relative_distance_error": ms(0.137, 0.03),
                  "round_period_s": 0.012 * mds,
-                 "asl_latency_s": 5.7 if system == "self-localizing" else None,
+                 "asl_latency_s": {"self-localizing": 5.7, "self-surveying": 0.115}.get(system),
                  "md_uwb_power_w": ms(0.342, 0.01),
                  "ad_uwb_power_w": None if system == "lps" else ms(0.15, 0.005)})
 with open(sys.argv[1], "w") as f:
