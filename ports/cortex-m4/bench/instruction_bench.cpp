@@ -21,6 +21,8 @@
 //   frame_mac_poll   seal a coordinate poll (8-byte payload: one AES-CMAC block) into a TX buffer
 //   frame_verify_poll open it again on the receiver: MAC check, replay state, payload copy
 //   frame_mac_asl_coordinates  seal the ASL coordinates of 4 ADs (26-byte payload, 3 blocks)
+//   frame_mac_broadcast_response     seal a broadcast DS-TWR response in place (17-byte payload, 2 blocks)
+//   frame_verify_broadcast_response  open it on the MD (open_broadcast: MAC, replay state, plain copy)
 //   frame_mac_beacon    seal a 4-AD beacon in place (34-byte payload, 3 blocks: beacon_auth.hpp)
 //   frame_verify_beacon open it on a listener: MAC check, replay state, plain copy, beacon decode
 // (core/uwb/frame_auth.hpp; the key schedule and subkeys are set once, outside the count.)
@@ -49,6 +51,7 @@
 #include "core/swarm/beacon/beacon_frame.hpp"
 #include "core/swarm/beacon/beacon_ranging.hpp"
 #include "core/swarm/beacon/beacon_tdoa.hpp"
+#include "core/swarm/broadcast_twr/broadcast_auth.hpp"
 #include "core/swarm/broadcast_twr/broadcast_frames.hpp"
 #include "core/swarm/broadcast_twr/broadcast_ranging.hpp"
 #include "core/uwb/device_time.hpp"
@@ -146,6 +149,14 @@ struct BroadcastCase {
   landloc::swarm::BroadcastRoundTimes times;
   float tof_ticks = 0.0f;
   bool ok = false;
+};
+
+struct SealedBroadcastCase {
+  FrameAuth *tx = nullptr, *rx = nullptr;
+  uint8_t wire[kMaxFrameLength];
+  uint8_t plain[kMaxFrameLength];
+  size_t length = 0, plain_length = 0;
+  landloc::swarm::BroadcastOpen verdict = landloc::swarm::BroadcastOpen::NotOurs;
 };
 
 struct AuthCase {
@@ -387,6 +398,23 @@ int landloc_run_checks(Report& r) {
       x.ok = broadcast_tof_ticks(x.times, 109264896, 1748287488, &x.tof_ticks);  // a 1.71-ms round, 2 cycles
     }, &bc);
     r.check(bc.ok && bc.tof_ticks > 1065.0f && bc.tof_ticks < 1067.0f, "broadcast_range gave 1066 ticks across the wrap");
+    // The sealed response (issue 18: 17-byte payload, 2 CMAC blocks), with the AuthCase's keys.
+    static SealedBroadcastCase sr;
+    sr.tx = &a.tx;
+    sr.rx = &a.rx;
+    sr.length = encode_broadcast_response(bc.response, 2, 10, sr.wire, sizeof sr.wire);
+    measure(r, "frame_mac_broadcast_response", [](void* c) {
+      SealedBroadcastCase& x = as<SealedBroadcastCase>(c);
+      x.length = seal_broadcast(x.tx, x.wire, x.length, sizeof x.wire);
+    }, &sr);
+    r.check(sr.length == kHeaderLength + kBroadcastResponsePayload + kAuthTrailerLength,
+            "frame_mac_broadcast_response sealed the response");
+    sr.length += kFcsLength;
+    measure(r, "frame_verify_broadcast_response", [](void* c) {
+      SealedBroadcastCase& x = as<SealedBroadcastCase>(c);
+      x.verdict = open_broadcast(x.rx, kBroadcastResponseType, x.wire, x.length, x.plain, &x.plain_length);
+    }, &sr);
+    r.check(sr.verdict == BroadcastOpen::Ok, "frame_verify_broadcast_response accepted the response");
   }
 
   using namespace landloc::est;
