@@ -26,7 +26,7 @@ build/default/apps/landloc/landloc reproduce --out out/reproduce-20 --repetition
 build/default/apps/landloc/landloc rates --out out/rates
 build/default/apps/landloc/landloc faults scenarios/faults --out out/faults --repetitions 5
 # The same fault scenarios in each ranging mode (issue 14, item 8): one row per scenario and mode.
-build/default/apps/landloc/landloc faults scenarios/faults --out out/faults-modes --ranging-mode all --repetitions 2
+build/default/apps/landloc/landloc faults scenarios/faults --out out/faults-modes --ranging-mode all --repetitions 5
 # Ranging that scales (issue 14): TDMA DS-TWR vs broadcast DS-TWR vs beacons + TDoA, 4 … 128 MDs.
 build/default/apps/landloc/landloc scale --out out/scale
 /usr/bin/python3 tools/plot_scale.py out/scale/scale.json out/scale/scale.png
