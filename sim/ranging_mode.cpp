@@ -3,15 +3,6 @@
 
 namespace landloc::sim {
 
-const char* to_string(RangingMode mode) {
-  switch (mode) {
-    case RangingMode::TdmaTwr: return "tdma-twr";
-    case RangingMode::BroadcastTwr: return "broadcast-twr";
-    case RangingMode::Tdoa: return "tdoa";
-  }
-  return "?";
-}
-
 bool parse_ranging_mode(const std::string& name, RangingMode* out) {
   for (RangingMode m : {RangingMode::TdmaTwr, RangingMode::BroadcastTwr, RangingMode::Tdoa}) {
     if (name == to_string(m)) {

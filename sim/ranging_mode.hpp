@@ -1,19 +1,18 @@
 // SPDX-License-Identifier: MIT
-// How the mission-drones get their UWB measurements (issue 14; scenario key `ranging`):
-// - tdma-twr: the paper's (§IV): AD0 polls MD_j, AD_i i·slot later; DS-TWR 3-way, 1/N per MD;
-// - tdoa: landed ADs beacon (core/swarm/beacon/), MDs only listen and fuse TDoAs;
-// - broadcast-twr: MDs poll all ADs at once, M staggered responses, one final (core/swarm/broadcast_twr/).
+// The scenario key `ranging` (issue 14): which of core's three protocols the mission-drones use
+// (core/swarm/ranging_mode.hpp, the port's `landloc.rangingMode` too) and its schedule.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
 #include "core/swarm/beacon/beacon_schedule.hpp"
+#include "core/swarm/ranging_mode.hpp"
 
 namespace landloc::sim {
 
-enum class RangingMode : uint8_t { TdmaTwr, BroadcastTwr, Tdoa };
-const char* to_string(RangingMode mode);
+using swarm::RangingMode;
+using swarm::to_string;
 bool parse_ranging_mode(const std::string& name, RangingMode* out);
 
 struct RangingConfig {

@@ -29,15 +29,6 @@ constexpr uint8_t kRequestStop = 2;
 constexpr uint8_t kRequestAsl = 3;
 }  // namespace
 
-const char* to_string(RangingMode mode) {
-  switch (mode) {
-    case RangingMode::TdmaTwr: return "tdma-twr";
-    case RangingMode::BroadcastTwr: return "broadcast-twr";
-    case RangingMode::Tdoa: return "tdoa";
-  }
-  return "?";
-}
-
 bool same_stack(const AppConfig& a, const AppConfig& b) {
   // The broadcast schedule is N rounds long: its MD count is part of the stack.
   if (a.ranging != b.ranging) return false;

@@ -36,6 +36,7 @@
 #include "core/swarm/broadcast_twr/broadcast_initiator.hpp"
 #include "core/swarm/broadcast_twr/broadcast_responder.hpp"
 #include "core/swarm/mission_drone.hpp"
+#include "core/swarm/ranging_mode.hpp"
 #include "core/uwb/messaging.hpp"
 #include "core/uwb/frame_auth.hpp"
 #include "core/uwb/node.hpp"
@@ -61,8 +62,9 @@ enum class SwarmRole : uint8_t {
   AnchorDrone = 1,   // polls the MDs in its TDMA slot with its own position
 };
 
-enum class RangingMode : uint8_t { TdmaTwr = 0, BroadcastTwr = 1, Tdoa = 2 };
-const char* to_string(RangingMode mode);
+// The parameter's values are core's (0 tdma-twr, 1 broadcast-twr, 2 tdoa).
+using swarm::RangingMode;
+using swarm::to_string;
 
 struct AppConfig {
   SwarmRole role = SwarmRole::MissionDrone;
