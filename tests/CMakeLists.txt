@@ -68,7 +68,7 @@ add_subdirectory(viewer)
 add_executable(landloc_fault_tests faults/fault_scenarios_test.cpp faults/attacker_scenarios_test.cpp)
 target_link_libraries(landloc_fault_tests PRIVATE landloc_sim GTest::gtest GTest::gtest_main)
 target_compile_definitions(landloc_fault_tests PRIVATE LANDLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(landloc_fault_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fault)
+gtest_discover_tests(landloc_fault_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS fault)
 
 # Studies (issue 17): the tiny grid through GNU parallel in 2 shards against the unsharded merge,
 # and as a Slurm array job on a single-node cluster the script starts and stops (label `slurm`);

@@ -42,4 +42,4 @@ target_compile_definitions(landloc_crazyflie_port_tests PRIVATE LANDLOC_CF_API_O
 target_compile_options(landloc_crazyflie_port_tests PRIVATE -Wno-pedantic)
 # The self-localizing missions fly the port's glue on the simulator's SimRadio and drones.
 target_link_libraries(landloc_crazyflie_port_tests PRIVATE landloc_sim landloc_core GTest::gtest_main)
-gtest_discover_tests(landloc_crazyflie_port_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "crazyflie;port")
+gtest_discover_tests(landloc_crazyflie_port_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS "crazyflie;port")

@@ -5,7 +5,7 @@ add_executable(landloc_view_tests view_inputs_test.cpp)
 target_link_libraries(landloc_view_tests PRIVATE landloc_view GTest::gtest GTest::gtest_main)
 target_compile_definitions(landloc_view_tests PRIVATE LANDLOC_CLI="$<TARGET_FILE:landloc>")
 add_dependencies(landloc_view_tests landloc)  # the bad-input table also runs through the CLI
-gtest_discover_tests(landloc_view_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer)
+gtest_discover_tests(landloc_view_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS viewer)
 
 add_test(NAME viewer_js_data
          COMMAND bash -c "command -v node >/dev/null || { echo 'SKIP: viewer_js_data: no node (scripts/setup.sh)'; exit 77; }; exec node --test \"$0\""
