@@ -46,7 +46,7 @@ class AnchorDroneRole final : public uwb::EventHandler, public uwb::FrameMonitor
   // The position this AD announces in its polls: its landing estimate, or the ASL result.
   void set_position(const float position_m[3]);
   // The same, as solution `version` of a survey that keeps running (issue 15, item 4): the polls
-  // carry the version, and an MD that sees it change moves to the new position smoothly.
+  // carry the version, and an MD that sees it change slews to the changed position smoothly.
   void set_position(const float position_m[3], uint8_t version);
   const float* position() const { return position_m_; }
 

@@ -4,8 +4,8 @@
 // a range to a known point. Anchor positions are learned over the air, never configured; a range
 // from an id that is not an anchor of this swarm is ignored.
 // Versioned positions (issue 15, item 4: a survey that keeps running while the ADs serve): when an
-// anchor's poll carries a new version, the position handed to the estimator moves to the new one
-// at anchor_slew_mps (in the MD's device time between that anchor's ranges), never in one step,
+// anchor's poll carries a changed version, the position handed to the estimator slews to the
+// announced one at anchor_slew_mps (in the MD's device time between that anchor's ranges), never in one step,
 // so the MD's estimate re-anchors smoothly; a poll without a version is taken as it is (the
 // paper's systems: a position that never changes).
 #pragma once

@@ -194,7 +194,7 @@ bool LocoAlgorithm::ad_running() const {
 }
 
 void LocoAlgorithm::start_serving(const float position_m[3]) {
-  // A serving AD announces a new position from its next frame.
+  // A serving AD announces a changed position from its next frame.
   if (beacon_ad_ != nullptr) {
     beacon_ad_->set_position(position_m);
     if (!beacon_ad_->running()) arm(beacon_ad_->start(*air_));
