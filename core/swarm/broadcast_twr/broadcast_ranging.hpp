@@ -8,8 +8,8 @@
 // asymmetric form tolerates that: the clock error stays ToF·(e_A + e_B)/2 (REFERENCE.md §3), and
 // the range is that of the poll and the response (Ra·Rb − Da·Db ≈ Da·(ToF_poll + ToF_resp) when
 // Da ≫ Db), one reply apart, not smeared over the cycle. The intervals exceed 32 bits beyond
-// 4.3e9 ticks (67 ms), so this form takes them in 64 bits, expanded around Ra = Db + x,
-// Rb = Da + y with small x, y as ds_twr_tof_ticks does.
+// 4.3e9 ticks (67 ms), so this form takes them in 64 bits (ds_twr_tof_ticks_wide, the same
+// expansion around Ra = Db + x, Rb = Da + y with small x, y).
 #pragma once
 
 #include <cstdint>

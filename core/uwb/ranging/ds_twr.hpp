@@ -18,16 +18,26 @@ inline bool small(int64_t v) { return v < kMaxAsymmetryTicks && v > -kMaxAsymmet
 //   Rb = final_rx − resp_tx, Db = resp_tx − poll_rx   (responder B's clock)
 //   ToF = (Ra·Rb − Da·Db) / (Ra + Rb + Da + Db)
 // Clock error enters only as ToF·(e_A + e_B)/2 (< 1 mm indoors).
-inline bool ds_twr_tof_ticks(uint32_t ra, uint32_t db, uint32_t rb, uint32_t da, float* tof_ticks) {
-  const int64_t x = static_cast<int64_t>(ra) - static_cast<int64_t>(db);
-  const int64_t y = static_cast<int64_t>(rb) - static_cast<int64_t>(da);
-  if (!detail::small(x) || !detail::small(y) || tof_ticks == nullptr) return false;
-  // Ra·Rb − Da·Db = Db·y + Da·x + x·y, each term < 2^61.
-  const int64_t num = static_cast<int64_t>(db) * y + static_cast<int64_t>(da) * x + x * y;
-  const uint64_t den = uint64_t{ra} + rb + da + db;
+// The intervals as 64-bit counts (non-negative), |Ra − Db| and |Rb − Da| below
+// `max_asymmetry_ticks`, which the caller sizes so that Db·y + Da·x + x·y stays below 2^63.
+inline bool ds_twr_tof_ticks_wide(int64_t ra, int64_t db, int64_t rb, int64_t da, int64_t max_asymmetry_ticks,
+                                  float* tof_ticks) {
+  const int64_t x = ra - db;
+  const int64_t y = rb - da;
+  if (x >= max_asymmetry_ticks || x <= -max_asymmetry_ticks || y >= max_asymmetry_ticks || y <= -max_asymmetry_ticks ||
+      tof_ticks == nullptr) {
+    return false;
+  }
+  // Ra·Rb − Da·Db = Db·y + Da·x + x·y.
+  const int64_t num = db * y + da * x + x * y;
+  const int64_t den = ra + rb + da + db;
   if (den == 0) return false;
   *tof_ticks = static_cast<float>(num) / static_cast<float>(den);
   return true;
+}
+// 32-bit intervals (one exchange): each term of the numerator < 2^61.
+inline bool ds_twr_tof_ticks(uint32_t ra, uint32_t db, uint32_t rb, uint32_t da, float* tof_ticks) {
+  return ds_twr_tof_ticks_wide(ra, db, rb, da, detail::kMaxAsymmetryTicks, tof_ticks);
 }
 
 // DS-TWR with a double response (poll A→B, response B→A, second response B→A), as MILUV
