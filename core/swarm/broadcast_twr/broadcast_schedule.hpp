@@ -62,10 +62,13 @@ inline constexpr uint32_t kPreambleAndSfdUs = 139;
 // With frame authentication on (broadcast_auth.hpp: poll and response sealed, 12 bytes more each)
 // the schedule grows, and only then: the airtime, and the MCU time of the MACs (bench/results.json
 // → mcu_instructions at 168 MHz: one AES block per started 16 bytes of header + payload +
-// freshness; verifying a 1-block poll 4 606 instructions ≈ 28 µs (frame_verify_poll), a 3-block
-// beacon seal 12 949 ≈ 77 µs, so ≈ 4 200 per further block; the response, 4 + 17 + 4 bytes, is
-// 2 blocks ≈ 8 700 ≈ 52 µs to seal or verify; a lower bound at 1 instruction per cycle). The
-// simulator gives the MCU no computing time; these are what the firmware needs:
+// freshness; with the byte-wise AES these times were sized on: verifying a 1-block poll 4 606
+// instructions ≈ 28 µs (frame_verify_poll), a 3-block beacon seal 12 949 ≈ 77 µs, so ≈ 4 200 per
+// further block; the response, 4 + 17 + 4 bytes, 2 blocks ≈ 8 700 ≈ 52 µs to seal or verify; a
+// lower bound at 1 instruction per cycle. The T-table AES takes about a quarter — poll verify
+// 1 334, response seal 2 164 / verify 2 444 — and the schedule keeps the old times as margin until
+// a cycle count on the drone replaces them). The simulator gives the MCU no computing time; these
+// are what the firmware needs:
 // - reply 420 µs: a sealed poll (19 B) ends 49 µs after its RMARKER; the AD verifies it (its RX
 //   time closes the previous round) and seals its response (it carries the interval to this
 //   poll's RX time, so it cannot be sealed earlier) in the turnaround: 49 + 150 + 28 + 52 + 139 =

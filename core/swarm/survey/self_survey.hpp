@@ -13,12 +13,12 @@
 //    its reflection resolved by the commanded landing layout, aligned by weighted Procrustes onto
 //    every AD's own landed estimate as its beacon announces it (weighted_procrustes.hpp: an AD
 //    whose estimate disagrees is gated out). Each solve bumps the solution's version.
-// Storage (issue 15, item 5; sizes for 16 ADs on the Cortex-M4, tests SelfSurvey.FitsACrazyflie):
+// Storage (issue 15, item 5; 16 ADs, test SelfSurvey.TheInstanceFitsACrazyflieAndTheWorkspaceIsTheCallers):
 // the instance holds what persists — the pair ranger's kept beacons (5.4 kB), the pair averages
-// (1.4 kB), the ADs' announced estimates and the last solution — ≈ 7.3 kB; the solve's
-// workspace (the refiner's normal matrix and factor, MDS scratch, the shape, the alignment's
-// points: ≈ 27 kB) is the caller's SelfSurveyWorkspace, static, one per drone (shared by every
-// SelfSurvey that solves at a different time). No heap.
+// (1.5 kB), the ADs' announced estimates and the last solution — 7.4 kB; the solve's workspace
+// (the refiner's normal matrix and factor, MDS scratch, the shape, the alignment's points: 33 kB)
+// is the caller's SelfSurveyWorkspace, static, one per drone (shared by every SelfSurvey that
+// solves at a different time). No heap.
 #pragma once
 
 #include <cstdint>
