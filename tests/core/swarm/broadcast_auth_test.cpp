@@ -134,7 +134,7 @@ TEST(BroadcastAuth, SealedFramesFitTheSealedScheduleWhichGrowsOnlyWithSecurity) 
   EXPECT_EQ(plain.round_us(), 1710u);
   EXPECT_EQ(sealed.round_us(), 1840u);  // +7.6 %: 272 instead of 292 ranges/s per MD at 8 MDs
   EXPECT_LE(sealed.round_us(), plain.round_us() * 1.10);
-  for (uint8_t m : {3, 8, 16}) {  // (with 1 or 2 ADs the fixed reply dominates: +15 %, +11 %)
+  for (const uint8_t m : {uint8_t{3}, uint8_t{8}, uint8_t{16}}) {  // (with 1 or 2 ADs the fixed reply dominates: +15 %, +11 %)
     BroadcastSchedule p = plain;
     p.anchors = m;
     EXPECT_LE(sealed_broadcast_schedule(p).round_us(), p.round_us() * 1.10) << int(m) << " ADs";

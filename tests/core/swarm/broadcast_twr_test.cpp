@@ -126,7 +126,7 @@ int64_t ticks_of(double s) { return static_cast<int64_t>(uwb::seconds_to_ticks(s
 
 TEST(BroadcastTwrRanging, TrueDistanceWithTwentyPpmAndAcrossTheWrap) {
   BroadcastSchedule s;
-  for (uint8_t mds : {1, 8, 128}) {  // the final one round (1 MD) to ≈ 220 ms (128 MDs, beyond 32 bits) later
+  for (const uint8_t mds : {uint8_t{1}, uint8_t{8}, uint8_t{128}}) {  // the final one round (1 MD) to ≈ 220 ms (128 MDs, beyond 32 bits) later
     s.mission_drones = mds;
     for (double d : {0.5, 3.0, 12.0}) {
       const double tof = d / uwb::kSpeedOfLightAirMps;
