@@ -3,31 +3,24 @@
 // with the ids named (exit 2), or with --drop-unknown-anchors replayed without them, the cost in
 // summary.json; an intact run's summary.json carries the per-anchor status and the mocap biases.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "tests/eval/replay_cli.hpp"
+
+namespace landloc {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kUtil = std::string(LANDLOC_SHARED_DATA) + "/util";
+const std::string& kUtil = test::kUtilLogs;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-int run(const std::string& args, const fs::path& err) {
-  const std::string cmd = std::string(LANDLOC_CLI) + " replay " + args + " --no-figures >/dev/null 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::slurp;
+using test::run_replay;
 
 struct TempDir {
   fs::path path = fs::temp_directory_path() / ("landloc_replay_cli_" + std::to_string(::getpid()));
@@ -43,14 +36,14 @@ TEST(ReplayCliAnchors, MissingAnchorIdsAreNamedOrDroppedWithTheirCost) {
   const fs::path only0 = dir.path / "only0.csv", err = dir.path / "stderr.txt";
   std::ofstream(only0) << "id,x,y,z\n0,-3.0401,-4.0299,0.2086\n";  // anchor 0 of anchors_0607.csv only
   const std::string log = "'" + kUtil + "/twr-static-0607-log00/log00' --anchors '" + only0.string() + "'";
-  EXPECT_EQ(run(log + " --out '" + (dir.path / "refused").string() + "'", err), 2);
+  EXPECT_EQ(run_replay(log + " --out '" + (dir.path / "refused").string() + "'", err), 2);
   const std::string message = slurp(err);
   EXPECT_NE(message.find("anchor ids 1, 3, 4, 6, 7"), std::string::npos) << message;  // log00 ranges to 0,1,3,4,6,7
   EXPECT_NE(message.find("--drop-unknown-anchors"), std::string::npos) << message;
   EXPECT_FALSE(fs::exists(dir.path / "refused" / "summary.json"));
 
   const fs::path out = dir.path / "dropped";
-  ASSERT_EQ(run(log + " --drop-unknown-anchors --out '" + out.string() + "'", err), 0) << slurp(err);
+  ASSERT_EQ(run_replay(log + " --drop-unknown-anchors --out '" + out.string() + "'", err), 0) << slurp(err);
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(j["unknown_anchors"]["ids"], nlohmann::json({1, 3, 4, 6, 7}));
   const size_t dropped = j["unknown_anchors"]["measurements_dropped"].get<size_t>();
@@ -62,7 +55,7 @@ TEST(ReplayCliAnchors, MissingAnchorIdsAreNamedOrDroppedWithTheirCost) {
 TEST(ReplayCliAnchors, SummaryCarriesThePerAnchorStatusAndTheMocapBiases) {
   TempDir dir;
   const fs::path out = dir.path / "out", err = dir.path / "stderr.txt";
-  ASSERT_EQ(run("'" + kUtil + "/twr-static-0607-log00/log00' --anchors '" + kUtil + "/surveys/anchors_0607.csv' --range-bias --out '" +
+  ASSERT_EQ(run_replay("'" + kUtil + "/twr-static-0607-log00/log00' --anchors '" + kUtil + "/surveys/anchors_0607.csv' --range-bias --out '" +
                     out.string() + "'",
                 err),
             0)
@@ -87,3 +80,4 @@ TEST(ReplayCliAnchors, SummaryCarriesThePerAnchorStatusAndTheMocapBiases) {
 }
 
 }  // namespace
+}  // namespace landloc
