@@ -121,7 +121,7 @@ void Estimator::record_anchor(FuseResult r, const SourceStatus& s, float gate, i
     ++a.innovations;
     a.sum_innovation_sq += y * y;
     a.sum_normalised_sq += nis;
-    a.max_test_ratio = std::fmax(a.max_test_ratio, ratio);
+    if (ratio > a.max_test_ratio) a.max_test_ratio = ratio;  // not fmax: a library call on the Cortex-M4
     a.last_innovation = y;
     if (r == FuseResult::Fused) {
       ++a.fused_count;
